@@ -1,0 +1,331 @@
+//! The C signature of every GL (and GLU) function a call stream may hold.
+//!
+//! This table is the contract between the `.glt` parser, the writer, the
+//! minigl replayer and the Mesa replayer: each reads a call's arguments by the
+//! [`Param`] kinds listed here, in C order.
+
+/// Scalar element type of an array parameter, as C sees it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Elem {
+    /// `GLfloat`
+    F32,
+    /// `GLdouble`
+    F64,
+    /// `GLint`
+    I32,
+    /// `GLshort`
+    I16,
+    /// `GLbyte`
+    I8,
+    /// `GLubyte`
+    U8,
+    /// `GLboolean`
+    Bool,
+}
+
+/// How many values an array parameter holds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Count {
+    /// Always this many.
+    Fixed(usize),
+    /// Decided by the `pname` enum found at this parameter index
+    /// (see [`pname_count`]).
+    ByPname(usize),
+}
+
+/// One parameter of a GL function, in C order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Param {
+    /// `GLenum`, written by name or number.
+    Enum,
+    /// `GLbitfield`, names joined with `|`.
+    Bitfield,
+    /// `GLboolean`.
+    Bool,
+    /// `GLint`.
+    Int,
+    /// `GLsizei`.
+    Sizei,
+    /// `GLfloat` (also `GLclampf`).
+    Float,
+    /// `GLdouble` (also `GLclampd`).
+    Double,
+    /// `GLshort`.
+    Short,
+    /// `GLbyte`.
+    Byte,
+    /// `GLubyte`.
+    UByte,
+    /// `const T *` input array.
+    Array(Elem, Count),
+    /// `T *` output array of a query; not written in the stream, printed by the replayer.
+    Out(Elem, Count),
+}
+
+/// What a function returns.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Ret {
+    /// `void`
+    Void,
+    /// `GLenum` (glGetError).
+    Enum,
+    /// `GLboolean` (glIsEnabled).
+    Bool,
+}
+
+/// A modelled function.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Signature {
+    /// C name, e.g. `glVertex3f`.
+    pub name: &'static str,
+    /// Parameters in C order.
+    pub params: &'static [Param],
+    /// Return type.
+    pub ret: Ret,
+}
+
+impl Signature {
+    /// True for GLU helpers (matrix builders), which Mesa's GL library does not export.
+    pub fn is_glu(&self) -> bool {
+        self.name.starts_with("glu")
+    }
+    /// True when the call prints a line on replay (a return value or an output array).
+    pub fn is_query(&self) -> bool {
+        self.ret != Ret::Void || self.params.iter().any(|p| matches!(p, Param::Out(..)))
+    }
+}
+
+use Elem as E;
+use Param::*;
+
+const fn arr(e: Elem, n: usize) -> Param {
+    Array(e, Count::Fixed(n))
+}
+
+macro_rules! sigs {
+    ($($name:literal : [$($p:expr),*] $(-> $ret:ident)?;)*) => {
+        /// Every function minigl models, in the order of the GL 1.5 specification's chapters.
+        pub const SIGNATURES: &[Signature] = &[$(
+            Signature { name: $name, params: &[$($p),*], ret: sigs!(@ret $($ret)?) }
+        ),*];
+    };
+    (@ret) => { Ret::Void };
+    (@ret $r:ident) => { Ret::$r };
+}
+
+sigs! {
+    // 2.6 Begin/End and vertex specification.
+    "glBegin": [Enum];
+    "glEnd": [];
+    "glVertex2f": [Float, Float];
+    "glVertex3f": [Float, Float, Float];
+    "glVertex4f": [Float, Float, Float, Float];
+    "glVertex2d": [Double, Double];
+    "glVertex3d": [Double, Double, Double];
+    "glVertex4d": [Double, Double, Double, Double];
+    "glVertex2i": [Int, Int];
+    "glVertex3i": [Int, Int, Int];
+    "glVertex4i": [Int, Int, Int, Int];
+    "glVertex2s": [Short, Short];
+    "glVertex3s": [Short, Short, Short];
+    "glVertex4s": [Short, Short, Short, Short];
+    "glVertex2fv": [arr(E::F32, 2)];
+    "glVertex3fv": [arr(E::F32, 3)];
+    "glVertex4fv": [arr(E::F32, 4)];
+    "glVertex2dv": [arr(E::F64, 2)];
+    "glVertex3dv": [arr(E::F64, 3)];
+    "glVertex4dv": [arr(E::F64, 4)];
+    "glVertex2iv": [arr(E::I32, 2)];
+    "glVertex3iv": [arr(E::I32, 3)];
+    "glVertex4iv": [arr(E::I32, 4)];
+    "glVertex2sv": [arr(E::I16, 2)];
+    "glVertex3sv": [arr(E::I16, 3)];
+    "glVertex4sv": [arr(E::I16, 4)];
+    "glNormal3f": [Float, Float, Float];
+    "glNormal3d": [Double, Double, Double];
+    "glNormal3b": [Byte, Byte, Byte];
+    "glNormal3s": [Short, Short, Short];
+    "glNormal3i": [Int, Int, Int];
+    "glNormal3fv": [arr(E::F32, 3)];
+    "glNormal3dv": [arr(E::F64, 3)];
+    "glNormal3bv": [arr(E::I8, 3)];
+    "glNormal3sv": [arr(E::I16, 3)];
+    "glNormal3iv": [arr(E::I32, 3)];
+    "glColor3f": [Float, Float, Float];
+    "glColor4f": [Float, Float, Float, Float];
+    "glColor3d": [Double, Double, Double];
+    "glColor4d": [Double, Double, Double, Double];
+    "glColor3ub": [UByte, UByte, UByte];
+    "glColor4ub": [UByte, UByte, UByte, UByte];
+    "glColor3fv": [arr(E::F32, 3)];
+    "glColor4fv": [arr(E::F32, 4)];
+    "glColor3dv": [arr(E::F64, 3)];
+    "glColor4dv": [arr(E::F64, 4)];
+    "glColor3ubv": [arr(E::U8, 3)];
+    "glColor4ubv": [arr(E::U8, 4)];
+    // 2.10 Coordinate transformations.
+    "glMatrixMode": [Enum];
+    "glLoadIdentity": [];
+    "glLoadMatrixf": [arr(E::F32, 16)];
+    "glLoadMatrixd": [arr(E::F64, 16)];
+    "glMultMatrixf": [arr(E::F32, 16)];
+    "glMultMatrixd": [arr(E::F64, 16)];
+    "glPushMatrix": [];
+    "glPopMatrix": [];
+    "glTranslatef": [Float, Float, Float];
+    "glTranslated": [Double, Double, Double];
+    "glRotatef": [Float, Float, Float, Float];
+    "glRotated": [Double, Double, Double, Double];
+    "glScalef": [Float, Float, Float];
+    "glScaled": [Double, Double, Double];
+    "glFrustum": [Double, Double, Double, Double, Double, Double];
+    "glOrtho": [Double, Double, Double, Double, Double, Double];
+    "glViewport": [Int, Int, Sizei, Sizei];
+    "glDepthRange": [Double, Double];
+    // 2.12 Clipping.
+    "glClipPlane": [Enum, arr(E::F64, 4)];
+    // 2.14 Colors and coloring.
+    "glLightf": [Enum, Enum, Float];
+    "glLighti": [Enum, Enum, Int];
+    "glLightfv": [Enum, Enum, Array(E::F32, Count::ByPname(1))];
+    "glLightiv": [Enum, Enum, Array(E::I32, Count::ByPname(1))];
+    "glLightModelf": [Enum, Float];
+    "glLightModeli": [Enum, Int];
+    "glLightModelfv": [Enum, Array(E::F32, Count::ByPname(0))];
+    "glLightModeliv": [Enum, Array(E::I32, Count::ByPname(0))];
+    "glMaterialf": [Enum, Enum, Float];
+    "glMateriali": [Enum, Enum, Int];
+    "glMaterialfv": [Enum, Enum, Array(E::F32, Count::ByPname(1))];
+    "glMaterialiv": [Enum, Enum, Array(E::I32, Count::ByPname(1))];
+    "glColorMaterial": [Enum, Enum];
+    "glShadeModel": [Enum];
+    // 3 Rasterization.
+    "glPointSize": [Float];
+    "glLineWidth": [Float];
+    "glCullFace": [Enum];
+    "glFrontFace": [Enum];
+    "glPolygonMode": [Enum, Enum];
+    "glPolygonOffset": [Float, Float];
+    "glHint": [Enum, Enum];
+    // 4 Per-fragment operations and the framebuffer.
+    "glScissor": [Int, Int, Sizei, Sizei];
+    "glDepthFunc": [Enum];
+    "glDepthMask": [Bool];
+    "glBlendFunc": [Enum, Enum];
+    "glColorMask": [Bool, Bool, Bool, Bool];
+    "glClear": [Bitfield];
+    "glClearColor": [Float, Float, Float, Float];
+    "glClearDepth": [Double];
+    "glReadPixels": [Int, Int, Sizei, Sizei, Enum, Enum, Out(E::U8, Count::Fixed(0))];
+    // 5 Special functions.
+    "glFlush": [];
+    "glFinish": [];
+    // 6 State and state requests.
+    "glEnable": [Enum];
+    "glDisable": [Enum];
+    "glIsEnabled": [Enum] -> Bool;
+    "glGetError": [] -> Enum;
+    "glGetFloatv": [Enum, Out(E::F32, Count::ByPname(0))];
+    "glGetDoublev": [Enum, Out(E::F64, Count::ByPname(0))];
+    "glGetIntegerv": [Enum, Out(E::I32, Count::ByPname(0))];
+    "glGetBooleanv": [Enum, Out(E::Bool, Count::ByPname(0))];
+    "glGetLightfv": [Enum, Enum, Out(E::F32, Count::ByPname(1))];
+    "glGetMaterialfv": [Enum, Enum, Out(E::F32, Count::ByPname(1))];
+    "glGetClipPlane": [Enum, Out(E::F64, Count::Fixed(4))];
+    // GLU matrix helpers.
+    "gluPerspective": [Double, Double, Double, Double];
+    "gluLookAt": [Double, Double, Double, Double, Double, Double, Double, Double, Double];
+    "gluOrtho2D": [Double, Double, Double, Double];
+}
+
+/// The signature of a modelled function.
+pub fn signature(name: &str) -> Option<&'static Signature> {
+    SIGNATURES.iter().find(|s| s.name == name)
+}
+
+/// Real GL 1.x functions that minigl does not model: naming one in a stream is
+/// the error "outside the modelled subset", not "unknown function".
+pub const UNMODELLED: &[&str] = &[
+    "glAccum", "glAlphaFunc", "glArrayElement", "glBindTexture", "glBitmap", "glBlendColor",
+    "glBlendEquation", "glCallList", "glCallLists", "glClearAccum", "glClearIndex",
+    "glClearStencil", "glColorPointer", "glCopyPixels", "glCopyTexImage2D", "glDeleteLists",
+    "glDeleteTextures", "glDrawArrays", "glDrawBuffer", "glDrawElements", "glDrawPixels",
+    "glEdgeFlag", "glEnableClientState", "glDisableClientState", "glEndList", "glEvalCoord1f",
+    "glEvalCoord2f", "glEvalMesh1", "glEvalMesh2", "glFeedbackBuffer", "glFogf", "glFogfv",
+    "glFogi", "glFogiv", "glGenLists", "glGenTextures", "glGetTexImage", "glIndexf", "glIndexi",
+    "glInitNames", "glInterleavedArrays", "glLineStipple", "glListBase", "glLoadName",
+    "glLogicOp", "glMap1f", "glMap2f", "glMapGrid1f", "glMapGrid2f", "glNewList",
+    "glNormalPointer", "glPassThrough", "glPixelMapfv", "glPixelStoref", "glPixelStorei",
+    "glPixelTransferf", "glPixelTransferi", "glPixelZoom", "glPolygonStipple", "glPopAttrib",
+    "glPopClientAttrib", "glPopName", "glPrioritizeTextures", "glPushAttrib",
+    "glPushClientAttrib", "glPushName", "glRasterPos2f", "glRasterPos3f", "glReadBuffer",
+    "glRectf", "glRecti", "glRenderMode", "glSelectBuffer", "glStencilFunc", "glStencilMask",
+    "glStencilOp", "glTexCoord1f", "glTexCoord2f", "glTexCoord3f", "glTexCoord4f",
+    "glTexCoord2fv", "glTexCoordPointer", "glTexEnvf", "glTexEnvi", "glTexEnvfv", "glTexGenf",
+    "glTexGeni", "glTexGenfv", "glTexImage1D", "glTexImage2D", "glTexParameterf",
+    "glTexParameteri", "glTexParameterfv", "glTexSubImage2D", "glVertexPointer",
+    "glColor3i", "glColor3s", "glColor3b", "glColor3ui", "glColor3us", "glColor4i", "glColor4s",
+    "glColor4b", "glColor4ui", "glColor4us", "glSecondaryColor3f", "glMultiTexCoord2f",
+    "glActiveTexture", "glClientActiveTexture", "glGetString", "glGetPointerv",
+    "glGetTexParameterfv", "glGetLightiv", "glGetMaterialiv", "glIsList", "glIsTexture",
+    "gluBuild2DMipmaps", "gluNewQuadric", "gluSphere", "gluCylinder", "gluDisk",
+    "gluProject", "gluUnProject", "gluPickMatrix", "gluErrorString",
+];
+
+/// Number of values the array parameter of `func` carries for `pname`, or `None`
+/// when `pname` is not valid for it (then GL raises GL_INVALID_ENUM on the call,
+/// and a stream may give any number of values, at least one).
+pub fn pname_count(func: &str, pname: u32) -> Option<usize> {
+    use crate::gl::*;
+    let base = func.trim_end_matches(['f', 'i', 'v', 'd']);
+    match base {
+        "glLight" | "glGetLight" => match pname {
+            GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_POSITION => Some(4),
+            GL_SPOT_DIRECTION => Some(3),
+            GL_SPOT_EXPONENT | GL_SPOT_CUTOFF | GL_CONSTANT_ATTENUATION
+            | GL_LINEAR_ATTENUATION | GL_QUADRATIC_ATTENUATION => Some(1),
+            _ => None,
+        },
+        "glMaterial" | "glGetMaterial" => match pname {
+            GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_EMISSION | GL_AMBIENT_AND_DIFFUSE => Some(4),
+            GL_SHININESS => Some(1),
+            GL_COLOR_INDEXES => Some(3),
+            _ => None,
+        },
+        "glLightModel" => match pname {
+            GL_LIGHT_MODEL_AMBIENT => Some(4),
+            GL_LIGHT_MODEL_LOCAL_VIEWER | GL_LIGHT_MODEL_TWO_SIDE | GL_LIGHT_MODEL_COLOR_CONTROL => {
+                Some(1)
+            }
+            _ => None,
+        },
+        "glGetFloat" | "glGetDouble" | "glGetInteger" | "glGetBoolean" => get_count(pname),
+        _ => None,
+    }
+}
+
+/// Number of values `glGet*v(pname)` returns, for the state minigl models.
+pub fn get_count(pname: u32) -> Option<usize> {
+    use crate::gl::*;
+    Some(match pname {
+        GL_MODELVIEW_MATRIX | GL_PROJECTION_MATRIX => 16,
+        GL_CURRENT_COLOR | GL_VIEWPORT | GL_SCISSOR_BOX | GL_COLOR_CLEAR_VALUE
+        | GL_COLOR_WRITEMASK | GL_LIGHT_MODEL_AMBIENT => 4,
+        GL_CURRENT_NORMAL => 3,
+        GL_DEPTH_RANGE | GL_POLYGON_MODE | GL_MAX_VIEWPORT_DIMS | GL_POINT_SIZE_RANGE
+        | GL_LINE_WIDTH_RANGE => 2,
+        GL_POINT_SIZE | GL_LINE_WIDTH | GL_CULL_FACE_MODE | GL_FRONT_FACE | GL_SHADE_MODEL
+        | GL_COLOR_MATERIAL_FACE | GL_COLOR_MATERIAL_PARAMETER | GL_DEPTH_WRITEMASK
+        | GL_DEPTH_CLEAR_VALUE | GL_DEPTH_FUNC | GL_MATRIX_MODE | GL_MODELVIEW_STACK_DEPTH
+        | GL_PROJECTION_STACK_DEPTH | GL_BLEND_DST | GL_BLEND_SRC | GL_MAX_LIGHTS
+        | GL_MAX_CLIP_PLANES | GL_MAX_MODELVIEW_STACK_DEPTH | GL_MAX_PROJECTION_STACK_DEPTH
+        | GL_SUBPIXEL_BITS | GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS
+        | GL_DEPTH_BITS | GL_POLYGON_OFFSET_UNITS | GL_POLYGON_OFFSET_FACTOR
+        | GL_LIGHT_MODEL_LOCAL_VIEWER | GL_LIGHT_MODEL_TWO_SIDE | GL_LIGHT_MODEL_COLOR_CONTROL
+        | GL_PERSPECTIVE_CORRECTION_HINT | GL_CULL_FACE | GL_LIGHTING | GL_DEPTH_TEST
+        | GL_BLEND | GL_SCISSOR_TEST | GL_NORMALIZE | GL_RESCALE_NORMAL | GL_COLOR_MATERIAL
+        | GL_LIGHT0..=GL_LIGHT7 | GL_CLIP_PLANE0..=GL_CLIP_PLANE5 | GL_POLYGON_OFFSET_FILL
+        | GL_POLYGON_OFFSET_LINE | GL_POLYGON_OFFSET_POINT => 1,
+        _ => return None,
+    })
+}

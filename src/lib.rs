@@ -1,0 +1,7 @@
+//! minigl: OpenGL 1.x fixed function over a software rasterizer.
+
+pub mod api;
+pub mod gl;
+pub mod glt;
+
+pub use api::Gl;
