@@ -3,5 +3,6 @@
 pub mod api;
 pub mod gl;
 pub mod glt;
+pub mod glu;
 
 pub use api::Gl;
