@@ -1,0 +1,174 @@
+//! [`Recorder`]: a [`Gl`] that forwards every call to another `Gl` and keeps it
+//! as a [`Call`], so a running program becomes a `.glt` stream.
+
+use super::parse::{array_len, out_len};
+use super::{signature, Arg, Call, Param, Stream};
+use crate::gl::types::*;
+use crate::Gl;
+
+/// Wraps a [`Gl`], forwarding each call to it and recording it.
+///
+/// ```
+/// use minigl::glt::{Recorder, write};
+/// # use minigl::Gl;
+/// # fn draw<G: Gl>(gl: &mut G) { gl.clear(minigl::gl::GL_COLOR_BUFFER_BIT); }
+/// # fn demo<G: Gl>(backend: G) {
+/// let mut rec = Recorder::new(backend);
+/// draw(&mut rec);
+/// let text = write(&rec.stream(256, 256));
+/// # }
+/// ```
+///
+/// Each recorded call's `line` is the line it has in [`write`](super::write)'s
+/// text of the recorded stream (`@size` is line 1, call `i` is line `i + 2`),
+/// so replaying the written file prints the same query lines as replaying the
+/// recorded stream.
+///
+/// A pname-sized input array is recorded with the values GL reads (a longer
+/// slice is cut to the pname's count); an output array is recorded by the
+/// length a stream gives it ([`Arg::Out`]), whatever the slice passed.
+#[derive(Clone, Debug, Default)]
+pub struct Recorder<G: Gl> {
+    inner: G,
+    calls: Vec<Call>,
+}
+
+impl<G: Gl> Recorder<G> {
+    /// Starts recording in front of `inner`.
+    pub fn new(inner: G) -> Self {
+        Recorder {
+            inner,
+            calls: Vec::new(),
+        }
+    }
+
+    /// The calls recorded so far.
+    pub fn calls(&self) -> &[Call] {
+        &self.calls
+    }
+
+    /// The recorded calls as a stream of the given framebuffer size.
+    pub fn stream(&self, width: u32, height: u32) -> Stream {
+        Stream {
+            width,
+            height,
+            calls: self.calls.clone(),
+        }
+    }
+
+    /// The wrapped `Gl`.
+    pub fn inner(&self) -> &G {
+        &self.inner
+    }
+
+    /// The wrapped `Gl`, mutably (calls made on it directly are not recorded).
+    pub fn inner_mut(&mut self) -> &mut G {
+        &mut self.inner
+    }
+
+    /// Ends recording and gives back the wrapped `Gl`.
+    pub fn into_inner(self) -> G {
+        self.inner
+    }
+
+    /// Ends recording and gives back the wrapped `Gl` and the recorded stream.
+    pub fn finish(self, width: u32, height: u32) -> (G, Stream) {
+        (
+            self.inner,
+            Stream {
+                width,
+                height,
+                calls: self.calls,
+            },
+        )
+    }
+
+    fn record(&mut self, name: &str, mut args: Vec<Arg>) {
+        let Some(func) = signature(name) else {
+            return;
+        };
+        for i in 0..func.params.len() {
+            match func.params[i] {
+                Param::Array(..) => {
+                    if let Some(n) = array_len(func, &args, i) {
+                        if let Some(Arg::Array(v)) = args.get_mut(i) {
+                            v.truncate(n);
+                        }
+                    }
+                }
+                Param::Out(..) => {
+                    let n = out_len(func, &args, i);
+                    if let Some(a) = args.get_mut(i) {
+                        *a = Arg::Out(n);
+                    }
+                }
+                _ => {}
+            }
+        }
+        let line = self.calls.len() + 2;
+        self.calls.push(Call { func, args, line });
+    }
+}
+
+/// A C value as a recorded [`Arg`].
+trait Record {
+    fn arg(self) -> Arg;
+    fn num(self) -> f64;
+}
+
+macro_rules! record_int {
+    ($($t:ty),*) => {$(
+        impl Record for $t {
+            fn arg(self) -> Arg {
+                Arg::Int(i64::from(self))
+            }
+            fn num(self) -> f64 {
+                f64::from(self)
+            }
+        }
+    )*};
+}
+record_int!(i32, u32, i16, i8, u8);
+
+macro_rules! record_float {
+    ($($t:ty),*) => {$(
+        impl Record for $t {
+            fn arg(self) -> Arg {
+                Arg::Float(f64::from(self))
+            }
+            fn num(self) -> f64 {
+                f64::from(self)
+            }
+        }
+    )*};
+}
+record_float!(f32, f64);
+
+macro_rules! record_arg {
+    (val $t:tt, $v:ident) => {
+        Record::arg($v)
+    };
+    (in $t:tt, $v:ident) => {
+        Arg::Array($v.iter().map(|x| Record::num(*x)).collect())
+    };
+    (out $t:tt, $v:ident) => {
+        Arg::Out($v.len())
+    };
+}
+
+macro_rules! define_recorder {
+    ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)?;)*) => {
+        #[allow(clippy::too_many_arguments)]
+        impl<G: Gl> Gl for Recorder<G> {
+            $(
+                fn $method(&mut self $(, $p: $crate::gl_param_type!($kind $t))*) $(-> $ret)? {
+                    let args = vec![$(record_arg!($kind $t, $p)),*];
+                    self.record($cname, args);
+                    self.inner.$method($($p),*)
+                }
+            )*
+        }
+    };
+}
+
+crate::for_each_gl_function!(define_recorder);

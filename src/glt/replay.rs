@@ -1,0 +1,202 @@
+//! Replaying a [`Stream`] on any [`Gl`]: each [`Call`] becomes the matching
+//! trait method with its arguments converted to the C types, and each query
+//! prints one line with [`format_query`].
+
+use super::format::format_query;
+use super::{Arg, Call, Elem, Param, QueryValue, Ret, Stream};
+use crate::gl::types::*;
+use crate::Gl;
+
+/// Largest output array a replay allocates (a hand-built [`Stream`] may ask for more;
+/// [`parse`](super::parse) never does).
+const MAX_OUT: usize = 1 << 28;
+
+/// A C scalar type an [`Arg`] converts to.
+trait Scalar: Copy + Default {
+    fn from_f64(v: f64) -> Self;
+    fn from_i64(v: i64) -> Self;
+    fn to_f64(self) -> f64;
+    fn from_arg(a: Option<&Arg>) -> Self {
+        match a {
+            Some(Arg::Int(v)) => Self::from_i64(*v),
+            Some(Arg::Float(v)) => Self::from_f64(*v),
+            _ => Self::default(),
+        }
+    }
+}
+
+macro_rules! scalar {
+    ($($t:ty),*) => {$(
+        impl Scalar for $t {
+            fn from_f64(v: f64) -> Self {
+                v as $t
+            }
+            fn from_i64(v: i64) -> Self {
+                v as $t
+            }
+            fn to_f64(self) -> f64 {
+                self as f64
+            }
+        }
+    )*};
+}
+scalar!(f32, f64, i32, u32, i16, i8, u8);
+
+/// The values of an input array argument, converted (missing values are 0).
+fn array_vec<T: Scalar>(a: Option<&Arg>) -> Vec<T> {
+    match a {
+        Some(Arg::Array(v)) => v.iter().map(|&x| T::from_f64(x)).collect(),
+        _ => Vec::new(),
+    }
+}
+
+fn array_fixed<T: Scalar, const N: usize>(a: Option<&Arg>) -> [T; N] {
+    let mut out = [T::default(); N];
+    if let Some(Arg::Array(v)) = a {
+        for (o, &x) in out.iter_mut().zip(v) {
+            *o = T::from_f64(x);
+        }
+    }
+    out
+}
+
+fn out_vec<T: Scalar>(a: Option<&Arg>) -> Vec<T> {
+    match a {
+        Some(Arg::Out(n)) => vec![T::default(); (*n).min(MAX_OUT)],
+        _ => Vec::new(),
+    }
+}
+
+/// The query value of an output array whose elements are `elem`.
+fn out_value<T: Scalar>(buf: &[T], elem: Elem) -> QueryValue {
+    let f = buf.iter().map(|x| x.to_f64());
+    match elem {
+        Elem::F32 | Elem::F64 => QueryValue::Floats(f.collect()),
+        Elem::Bool => QueryValue::Bools(f.map(|x| x != 0.0).collect()),
+        Elem::U8 => QueryValue::Bytes(f.map(|x| x as u8).collect()),
+        Elem::I32 | Elem::I16 | Elem::I8 => QueryValue::Ints(f.map(|x| x as i64).collect()),
+    }
+}
+
+/// A function's return value as a query value.
+trait RetValue {
+    fn query(self, ret: Ret) -> Option<QueryValue>;
+}
+
+impl RetValue for () {
+    fn query(self, _: Ret) -> Option<QueryValue> {
+        None
+    }
+}
+
+impl RetValue for u8 {
+    fn query(self, _: Ret) -> Option<QueryValue> {
+        Some(QueryValue::Bools(vec![self != 0]))
+    }
+}
+
+impl RetValue for u32 {
+    fn query(self, ret: Ret) -> Option<QueryValue> {
+        Some(match ret {
+            Ret::Bool => QueryValue::Bools(vec![self != 0]),
+            _ => QueryValue::Error(self),
+        })
+    }
+}
+
+fn out_elem(call: &Call) -> Elem {
+    call.func
+        .params
+        .iter()
+        .find_map(|p| match p {
+            Param::Out(e, _) => Some(*e),
+            _ => None,
+        })
+        .unwrap_or(Elem::F32)
+}
+
+/// Binds a parameter's argument to a local of its C type.
+macro_rules! bind_arg {
+    (val $t:tt, $a:expr) => {
+        <$t as Scalar>::from_arg($a)
+    };
+    (in [$t:ty; $n:literal], $a:expr) => {
+        array_fixed::<$t, $n>($a)
+    };
+    (in [$t:ty], $a:expr) => {
+        array_vec::<$t>($a)
+    };
+    (out [$t:ty; $n:literal], $a:expr) => {
+        [<$t>::default(); $n]
+    };
+    (out [$t:ty], $a:expr) => {
+        out_vec::<$t>($a)
+    };
+}
+
+/// Passes a bound local to the trait method.
+macro_rules! pass_arg {
+    (val $t:tt, $v:ident) => {
+        $v
+    };
+    (in [$t:ty; $n:literal], $v:ident) => {
+        &$v
+    };
+    (in [$t:ty], $v:ident) => {
+        &$v[..]
+    };
+    (out [$t:ty; $n:literal], $v:ident) => {
+        &mut $v
+    };
+    (out [$t:ty], $v:ident) => {
+        &mut $v[..]
+    };
+}
+
+/// Reads back an output local after the call.
+macro_rules! collect_out {
+    (out $t:tt, $v:ident, $q:ident, $e:expr) => {
+        $q = Some(out_value(&$v[..], $e));
+    };
+    ($kind:ident $t:tt, $v:ident, $q:ident, $e:expr) => {};
+}
+
+macro_rules! define_replay_call {
+    ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)?;)*) => {
+        /// Replays one call on `gl`; returns its query line (see
+        /// [`format_query`]) when the call is a query.
+        ///
+        /// Arguments convert to the C types as a C compiler would (`as f32` for a
+        /// `GLfloat`, `as i16` for a `GLshort`, …); a [`Call`] built by hand with
+        /// missing arguments gets zeros, never a panic.
+        #[allow(unused_mut, unused_variables, unused_assignments, clippy::let_unit_value)]
+        pub fn replay_call<G: Gl + ?Sized>(call: &Call, gl: &mut G) -> Option<String> {
+            let mut args = call.args.iter();
+            let value: Option<QueryValue> = match call.func.name {
+                $($cname => {
+                    $(let mut $p = bind_arg!($kind $t, args.next());)*
+                    let ret = gl.$method($(pass_arg!($kind $t, $p)),*);
+                    let mut query = RetValue::query(ret, call.func.ret);
+                    $(collect_out!($kind $t, $p, query, out_elem(call));)*
+                    query
+                })*
+                _ => None,
+            };
+            value.map(|v| format_query(call, &v))
+        }
+    };
+}
+
+crate::for_each_gl_function!(define_replay_call);
+
+/// Replays every call of `stream` on `gl`, in order; returns the query lines.
+///
+/// GL errors in the stream (`GL_INVALID_ENUM`, …) are GL's business: they set
+/// the error flag and replay goes on.
+pub fn replay<G: Gl + ?Sized>(stream: &Stream, gl: &mut G) -> Vec<String> {
+    stream
+        .calls
+        .iter()
+        .filter_map(|call| replay_call(call, gl))
+        .collect()
+}
