@@ -1,1 +1,617 @@
-pub fn x(){}
+//! minigl-mesa: replays minigl's GL calls on real Mesa, so that minigl's images can be
+//! compared with Mesa's pixel by pixel.
+//!
+//! [`MesaContext`] implements [`minigl::Gl`]: every method calls the driver's own entry
+//! point. Two ways to reach Mesa are offered ([`Backend`]): EGL (surfaceless, with a
+//! pbuffer) and OSMesa (a client-side buffer); both run the same Gallium drivers and
+//! give identical pixels. The driver ([`Driver`]: llvmpipe or softpipe) and llvmpipe's
+//! rasterizer thread count are chosen per context with [`MesaOptions`].
+//!
+//! ```no_run
+//! use minigl::gl::*;
+//! use minigl::Gl;
+//! use minigl_mesa::{MesaContext, MesaOptions};
+//!
+//! let mut gl = MesaContext::new(MesaOptions::default()).expect("Mesa");
+//! gl.clear_color(0.0, 0.0, 1.0, 1.0);
+//! gl.clear(GL_COLOR_BUFFER_BIT);
+//! let rgba = gl.read_color(); // bottom row first, as glReadPixels returns it
+//! assert_eq!(&rgba[..4], &[0, 0, 255, 255]);
+//! ```
+//!
+//! # Drivers and screens
+//! Mesa reads `GALLIUM_DRIVER` and `LP_NUM_THREADS` only when it creates a driver
+//! screen. This crate sets both for that moment (under a process-wide lock) and puts
+//! the previous values back:
+//! - OSMesa has one screen per process, made by its first context: every later OSMesa
+//!   context gets the same driver and thread count, and asking for others is
+//!   [`MesaError::DriverUnavailable`].
+//! - EGL has one screen per initialized display. This crate uses two displays (the
+//!   surfaceless platform and the device platform on Mesa's software device), so two
+//!   settings can be live at once; a display whose contexts are all dropped is
+//!   re-initialized (`eglTerminate` + `eglInitialize`) when another setting is asked
+//!   for. A third concurrent EGL setting is [`MesaError::DriverUnavailable`].
+//!
+//! So up to three settings coexist in one process: e.g. llvmpipe with
+//! `LP_NUM_THREADS=0` and llvmpipe with the default on the two EGL displays, and
+//! softpipe on OSMesa.
+//!
+//! # Threads
+//! A `MesaContext` is not `Send`: it lives on the thread that created it. Several
+//! contexts on one thread work; each call makes its own context current when another
+//! one was used last (a thread-local comparison, so consecutive calls on one context
+//! cost nothing extra). EGL and OSMesa share Mesa's GL dispatch, which this handles too.
+
+mod egl;
+mod env;
+mod error;
+mod glfns;
+mod osmesa;
+
+pub use error::MesaError;
+
+use glfns::GlFns;
+use minigl::gl::types::*;
+use minigl::Gl;
+use std::cell::Cell;
+use std::ffi::{c_void, CStr};
+use std::fmt;
+use std::marker::PhantomData;
+use std::sync::atomic::{AtomicU64, Ordering};
+
+const GL_RENDERER: GLenum = 0x1F01;
+const GL_VERSION: GLenum = 0x1F02;
+const GL_PACK_ALIGNMENT: GLenum = 0x0D05;
+const GL_RGBA: GLenum = 0x1908;
+const GL_UNSIGNED_BYTE: GLenum = 0x1401;
+const GL_UNSIGNED_INT: GLenum = 0x1405;
+const GL_DEPTH_COMPONENT: GLenum = 0x1902;
+/// Queries whose `glGet*v` result has a driver-dependent length, and the pnames
+/// giving that length.
+const VARIABLE_LENGTH_GETS: [GLenum; 3] = [
+    0x86A2, // GL_NUM_COMPRESSED_TEXTURE_FORMATS
+    0x87FE, // GL_NUM_PROGRAM_BINARY_FORMATS
+    0x8DF9, // GL_NUM_SHADER_BINARY_FORMATS
+];
+/// Largest framebuffer side Mesa's software drivers render (`GL_MAX_VIEWPORT_DIMS`).
+pub const MAX_SIZE: u32 = osmesa::MAX_SIZE;
+/// Largest temporary buffer `read_pixels` allocates to keep Mesa inside bounds.
+const READ_PIXELS_CAP: u128 = 1 << 28;
+
+/// How the context reaches Mesa.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Backend {
+    /// `libEGL.so.1`, `EGL_PLATFORM_SURFACELESS_MESA` (or the device platform on Mesa's
+    /// software device), a compatibility-profile context and an RGBA8/depth-24 pbuffer.
+    Egl,
+    /// `libOSMesa.so.8`: `OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL)` over a
+    /// client-side RGBA8 buffer.
+    OsMesa,
+}
+
+/// The Gallium software driver (`GALLIUM_DRIVER`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Driver {
+    /// llvmpipe: JIT-compiled, multithreaded, 8 subpixel bits; Mesa's default.
+    Llvmpipe,
+    /// softpipe: the reference rasterizer, single-threaded, 4 subpixel bits.
+    Softpipe,
+}
+
+impl Driver {
+    /// The value of `GALLIUM_DRIVER`, which `GL_RENDERER` starts with.
+    pub fn name(self) -> &'static str {
+        match self {
+            Driver::Llvmpipe => "llvmpipe",
+            Driver::Softpipe => "softpipe",
+        }
+    }
+}
+
+/// What [`MesaContext::new`] creates.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct MesaOptions {
+    /// EGL or OSMesa.
+    pub backend: Backend,
+    /// llvmpipe or softpipe.
+    pub driver: Driver,
+    /// Framebuffer width in pixels, 1..=[`MAX_SIZE`].
+    pub width: u32,
+    /// Framebuffer height in pixels, 1..=[`MAX_SIZE`].
+    pub height: u32,
+    /// llvmpipe's rasterizer threads (`LP_NUM_THREADS`; 0 rasterizes on the calling
+    /// thread). `None` keeps the process environment's value (unset: one per CPU).
+    /// Ignored for softpipe.
+    pub lp_num_threads: Option<u32>,
+}
+
+impl MesaOptions {
+    /// Options for `backend` and `driver` at `width` × `height`, default thread count.
+    pub fn new(backend: Backend, driver: Driver, width: u32, height: u32) -> MesaOptions {
+        MesaOptions {
+            backend,
+            driver,
+            width,
+            height,
+            lp_num_threads: None,
+        }
+    }
+}
+
+impl Default for MesaOptions {
+    /// EGL, llvmpipe, 256 × 256 (the `.glt` default size), default thread count.
+    fn default() -> MesaOptions {
+        MesaOptions::new(Backend::Egl, Driver::Llvmpipe, 256, 256)
+    }
+}
+
+/// The settings Mesa fixes when it creates a driver screen.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Screen {
+    pub(crate) driver: Driver,
+    pub(crate) threads: Option<u32>,
+}
+
+impl fmt::Display for Screen {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.driver.name())?;
+        match self.threads {
+            Some(n) => write!(f, " LP_NUM_THREADS={n}"),
+            None if self.driver == Driver::Llvmpipe => f.write_str(" default threads"),
+            None => Ok(()),
+        }
+    }
+}
+
+enum Native {
+    Egl(egl::EglContext),
+    OsMesa(osmesa::OsMesaContext),
+}
+
+impl Native {
+    fn lookup(&self, name: &str) -> Option<*const c_void> {
+        match self {
+            Native::Egl(c) => c.lookup(name),
+            Native::OsMesa(c) => c.lookup(name),
+        }
+    }
+
+    fn make_current(&self) -> Result<(), MesaError> {
+        match self {
+            Native::Egl(c) => c.make_current(),
+            Native::OsMesa(c) => c.make_current(),
+        }
+    }
+
+    fn destroy(&mut self, current: bool) -> bool {
+        match self {
+            Native::Egl(c) => c.destroy(current),
+            Native::OsMesa(c) => c.destroy(current),
+        }
+    }
+}
+
+thread_local! {
+    /// Id of the context this crate made current on this thread last (0: none).
+    static CURRENT: Cell<u64> = const { Cell::new(0) };
+}
+
+fn current_id() -> u64 {
+    CURRENT.try_with(Cell::get).unwrap_or(0)
+}
+
+fn set_current_id(id: u64) {
+    let _ = CURRENT.try_with(|c| c.set(id));
+}
+
+static NEXT_ID: AtomicU64 = AtomicU64::new(1);
+
+type GetString = unsafe extern "C" fn(GLenum) -> *const u8;
+type PixelStorei = unsafe extern "C" fn(GLenum, GLint);
+
+/// Reads `GL_RENDERER` and `GL_VERSION` of the current context and checks that they
+/// come from a compatibility context of the wanted driver. `eglGetProcAddress`
+/// returns a dispatch stub for any name, so this is what proves the entry points
+/// reach a driver.
+pub(crate) fn verify(
+    want: Driver,
+    lookup: &mut dyn FnMut(&'static str) -> Option<*const c_void>,
+) -> Result<(String, String), MesaError> {
+    let address = lookup("glGetString")
+        .filter(|p| !p.is_null())
+        .ok_or(MesaError::MissingEntryPoint { name: "glGetString" })?;
+    // SAFETY: the address is the driver's glGetString, whose C prototype is GetString.
+    let get_string = unsafe { std::mem::transmute::<*const c_void, GetString>(address) };
+    let read = |name: GLenum| {
+        // SAFETY: a context is current on this thread; glGetString returns NULL or a
+        // NUL-terminated static string.
+        unsafe {
+            let s = get_string(name);
+            (!s.is_null()).then(|| CStr::from_ptr(s.cast()).to_string_lossy().into_owned())
+        }
+    };
+    let (Some(renderer), Some(version)) = (read(GL_RENDERER), read(GL_VERSION)) else {
+        return Err(MesaError::BadContext {
+            detail: "glGetString(GL_RENDERER/GL_VERSION) returned NULL".into(),
+        });
+    };
+    if version.contains("Core Profile") {
+        return Err(MesaError::BadContext {
+            detail: format!("got a core-profile context ({version}), which rejects glBegin"),
+        });
+    }
+    if !renderer.starts_with(want.name()) {
+        return Err(MesaError::WrongDriver {
+            wanted: want,
+            renderer,
+        });
+    }
+    Ok((renderer, version))
+}
+
+/// A Mesa GL context with its own RGBA8 + 24-bit depth framebuffer; implements
+/// [`minigl::Gl`].
+pub struct MesaContext {
+    id: u64,
+    native: Native,
+    fns: GlFns,
+    pixel_storei: PixelStorei,
+    options: MesaOptions,
+    renderer: String,
+    version: String,
+    /// Minimum length of the buffer an `out` array is passed through.
+    out_min: usize,
+    /// Set when making the context current failed; calls are ignored from then on.
+    failure: Option<MesaError>,
+    _not_send: PhantomData<*mut ()>,
+}
+
+impl fmt::Debug for MesaContext {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("MesaContext")
+            .field("options", &self.options)
+            .field("renderer", &self.renderer)
+            .field("version", &self.version)
+            .finish_non_exhaustive()
+    }
+}
+
+impl MesaContext {
+    /// Creates a context and makes it current on this thread.
+    ///
+    /// Errors: [`MesaError::Unavailable`] when Mesa cannot be loaded at all,
+    /// [`MesaError::DriverUnavailable`] when the driver or thread count cannot be had
+    /// in this process any more (see the crate docs), [`MesaError::InvalidSize`], and
+    /// the EGL/OSMesa failures, each naming the call.
+    pub fn new(options: MesaOptions) -> Result<MesaContext, MesaError> {
+        let MesaOptions { width, height, .. } = options;
+        if width == 0 || height == 0 || width > MAX_SIZE || height > MAX_SIZE {
+            return Err(MesaError::InvalidSize {
+                width,
+                height,
+                limit: format!("each side must be 1..={MAX_SIZE}"),
+            });
+        }
+        let mut options = options;
+        if options.driver == Driver::Softpipe {
+            options.lp_num_threads = None;
+        }
+        let want = Screen {
+            driver: options.driver,
+            threads: options.lp_num_threads,
+        };
+        // Whatever this thread had current is displaced by the new context.
+        set_current_id(0);
+        let (mut native, renderer, version) = match options.backend {
+            Backend::Egl => {
+                let mut c = egl::create(want, width, height)?;
+                match verify(want.driver, &mut |name| c.lookup(name)) {
+                    Ok((r, v)) => (Native::Egl(c), r, v),
+                    Err(e) => {
+                        c.destroy(true);
+                        return Err(e);
+                    }
+                }
+            }
+            Backend::OsMesa => {
+                let (c, r, v) = osmesa::create(want, width, height)?;
+                (Native::OsMesa(c), r, v)
+            }
+        };
+        let loaded = GlFns::load(&mut |name| native.lookup(name)).and_then(|fns| {
+            let address = native
+                .lookup("glPixelStorei")
+                .ok_or(MesaError::MissingEntryPoint {
+                    name: "glPixelStorei",
+                })?;
+            // SAFETY: the driver's glPixelStorei, whose C prototype is PixelStorei.
+            let pixel_storei = unsafe { std::mem::transmute::<*const c_void, PixelStorei>(address) };
+            Ok((fns, pixel_storei))
+        });
+        let (fns, pixel_storei) = match loaded {
+            Ok(f) => f,
+            Err(e) => {
+                native.destroy(true);
+                return Err(e);
+            }
+        };
+        let id = NEXT_ID.fetch_add(1, Ordering::Relaxed);
+        set_current_id(id);
+        let mut ctx = MesaContext {
+            id,
+            native,
+            fns,
+            pixel_storei,
+            options,
+            renderer,
+            version,
+            out_min: glfns::PAD,
+            failure: None,
+            _not_send: PhantomData,
+        };
+        let mut longest = glfns::PAD;
+        for pname in VARIABLE_LENGTH_GETS {
+            let mut n = [0];
+            ctx.get_integerv(pname, &mut n);
+            longest = longest.max(usize::try_from(n[0]).unwrap_or(0));
+        }
+        // A pname the driver does not know raised GL_INVALID_ENUM: start clean.
+        for _ in 0..VARIABLE_LENGTH_GETS.len() + 1 {
+            if ctx.get_error() == 0 {
+                break;
+            }
+        }
+        ctx.out_min = longest;
+        Ok(ctx)
+    }
+
+    /// The options the context was created with (`lp_num_threads` is `None` for softpipe).
+    pub fn options(&self) -> MesaOptions {
+        self.options
+    }
+
+    /// Framebuffer width.
+    pub fn width(&self) -> u32 {
+        self.options.width
+    }
+
+    /// Framebuffer height.
+    pub fn height(&self) -> u32 {
+        self.options.height
+    }
+
+    /// `GL_RENDERER`, e.g. `llvmpipe (LLVM 15.0.6, 256 bits)` or `softpipe`.
+    pub fn renderer(&self) -> String {
+        self.renderer.clone()
+    }
+
+    /// `GL_VERSION`, e.g. `4.5 (Compatibility Profile) Mesa 22.3.6`.
+    pub fn version(&self) -> String {
+        self.version.clone()
+    }
+
+    /// Where the context lives: the EGL platform of its display, or `OSMesa`.
+    pub fn platform(&self) -> &'static str {
+        match &self.native {
+            Native::Egl(c) => c.platform(),
+            Native::OsMesa(_) => "OSMesa",
+        }
+    }
+
+    /// `Err` once making the context current has failed (GL calls are then ignored
+    /// and reads return zeros).
+    pub fn status(&self) -> Result<(), MesaError> {
+        match &self.failure {
+            Some(e) => Err(e.clone()),
+            None => Ok(()),
+        }
+    }
+
+    /// Makes this context current on this thread unless this crate made it current
+    /// last. False when that fails (see [`MesaContext::status`]).
+    fn ensure_current(&mut self) -> bool {
+        if self.failure.is_some() {
+            return false;
+        }
+        if current_id() == self.id {
+            return true;
+        }
+        match self.native.make_current() {
+            Ok(()) => {
+                set_current_id(self.id);
+                true
+            }
+            Err(e) => {
+                set_current_id(0);
+                self.failure = Some(e);
+                false
+            }
+        }
+    }
+
+    /// The colour buffer, RGBA8, bottom row first (glReadPixels order),
+    /// width × height × 4 bytes; `glFinish` then `glReadPixels(GL_RGBA,
+    /// GL_UNSIGNED_BYTE)` with `GL_PACK_ALIGNMENT` 4.
+    pub fn read_color(&mut self) -> Vec<u8> {
+        let (w, h) = (self.options.width as usize, self.options.height as usize);
+        let mut pixels = vec![0u8; w * h * 4];
+        self.read_framebuffer(GL_RGBA, GL_UNSIGNED_BYTE, &mut pixels);
+        pixels
+    }
+
+    /// The depth buffer as 24-bit integers (0 ..= 0xFFFFFF), bottom row first:
+    /// `glReadPixels(GL_DEPTH_COMPONENT, GL_UNSIGNED_INT)` shifted right by 8.
+    pub fn read_depth(&mut self) -> Vec<u32> {
+        let (w, h) = (self.options.width as usize, self.options.height as usize);
+        let mut bytes = vec![0u8; w * h * 4];
+        self.read_framebuffer(GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, &mut bytes);
+        bytes
+            .chunks_exact(4)
+            .map(|b| u32::from_ne_bytes([b[0], b[1], b[2], b[3]]) >> 8)
+            .collect()
+    }
+
+    fn read_framebuffer(&mut self, format: GLenum, ty: GLenum, out: &mut [u8]) {
+        if !self.ensure_current() {
+            return;
+        }
+        // SAFETY: the driver's glPixelStorei, called with a valid pname and value while
+        // the context is current.
+        unsafe { (self.pixel_storei)(GL_PACK_ALIGNMENT, 4) };
+        self.finish();
+        let (w, h) = (self.options.width as GLsizei, self.options.height as GLsizei);
+        self.read_pixels_guarded(0, 0, w, h, format, ty, out);
+    }
+
+    /// `glReadPixels` into a buffer large enough for whatever Mesa may write, whatever
+    /// the length of `pixels` (the first `pixels.len()` bytes are copied back).
+    #[allow(clippy::too_many_arguments)]
+    fn read_pixels_guarded(
+        &mut self,
+        x: GLint,
+        y: GLint,
+        width: GLsizei,
+        height: GLsizei,
+        format: GLenum,
+        ty: GLenum,
+        pixels: &mut [GLubyte],
+    ) {
+        if !self.ensure_current() {
+            return;
+        }
+        let Some(entry) = self.fns.read_pixels else {
+            return;
+        };
+        let extent = read_pixels_extent(
+            x,
+            y,
+            width,
+            height,
+            format,
+            ty,
+            self.options.width,
+            self.options.height,
+        );
+        match extent {
+            Some(n) if n <= pixels.len() as u128 && !pixels.is_empty() => {
+                // SAFETY: Mesa writes at most `n` bytes from the pointer (rows of
+                // `width` pixels at the largest alignment, clipped to the window), and
+                // `pixels` holds at least that many.
+                unsafe { entry(x, y, width, height, format, ty, pixels.as_mut_ptr()) }
+            }
+            Some(n) => {
+                let n = (n as usize).max(glfns::PAD);
+                let mut buffer = vec![0u8; n.max(pixels.len())];
+                buffer[..pixels.len()].copy_from_slice(pixels);
+                // SAFETY: as above, with a buffer of at least `n` bytes.
+                unsafe { entry(x, y, width, height, format, ty, buffer.as_mut_ptr()) };
+                pixels.copy_from_slice(&buffer[..pixels.len()]);
+            }
+            None => {
+                // Too large to back with memory: let Mesa validate the arguments (it
+                // checks format and type before it looks at the size) and write nothing.
+                let mut buffer = [0u8; glfns::PAD];
+                // SAFETY: a zero-sized read writes no pixels.
+                unsafe { entry(x, y, 0, 0, format, ty, buffer.as_mut_ptr()) };
+            }
+        }
+    }
+}
+
+/// Bytes per pixel `glReadPixels` writes for `format`/`ty` (an upper bound for
+/// combinations it does not know).
+fn bytes_per_pixel(format: GLenum, ty: GLenum) -> u128 {
+    let components = match format {
+        0x1900..=0x1906 | 0x1909 | 0x8D94..=0x8D97 => 1, // index, stencil, depth, R/G/B/A, luminance, *_INTEGER
+        0x190A | 0x8227 | 0x8228 | 0x84F9 => 2,            // luminance-alpha, RG, RG_INTEGER, depth-stencil
+        0x1907 | 0x80E0 | 0x8D98 => 3,                     // RGB, BGR, RGB_INTEGER
+        _ => 4,
+    };
+    match ty {
+        0x1400 | 0x1401 => components,                       // BYTE, UNSIGNED_BYTE
+        0x1402 | 0x1403 | 0x140B => 2 * components,          // SHORT, UNSIGNED_SHORT, HALF_FLOAT
+        0x1404..=0x1406 => 4 * components,                   // INT, UNSIGNED_INT, FLOAT
+        0x8032 | 0x8362 => 1,                                // 3_3_2, 2_3_3_REV
+        0x8033 | 0x8034 | 0x8363..=0x8366 => 2,              // 16-bit packed
+        0x8035 | 0x8036 | 0x8367 | 0x8368 | 0x84FA | 0x8C3B | 0x8C3E => 4, // 32-bit packed
+        0x8DAD => 8,                                         // FLOAT_32_UNSIGNED_INT_24_8_REV
+        _ => 16,
+    }
+}
+
+/// One past the last byte `glReadPixels(x, y, width, height, format, ty)` can write
+/// into client memory for a `fb_width` × `fb_height` window, assuming the largest
+/// pack alignment (8); `None` when even the part inside the window needs more than
+/// [`READ_PIXELS_CAP`] bytes.
+#[allow(clippy::too_many_arguments)]
+fn read_pixels_extent(
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+    fb_width: u32,
+    fb_height: u32,
+) -> Option<u128> {
+    if width <= 0 || height <= 0 {
+        return Some(0);
+    }
+    let bpp = bytes_per_pixel(format, ty);
+    let (w, h) = (width as u128, height as u128);
+    let stride = (w * bpp).div_ceil(8) * 8;
+    let full = (h - 1) * stride + w * bpp;
+    if full <= READ_PIXELS_CAP {
+        return Some(full);
+    }
+    // Mesa clips the rectangle to the window and writes only the pixels inside it,
+    // each at its place in the full-size layout.
+    let (x, y) = (i64::from(x), i64::from(y));
+    let x0 = x.max(0);
+    let y0 = y.max(0);
+    let x1 = (x + i64::from(width)).min(i64::from(fb_width));
+    let y1 = (y + i64::from(height)).min(i64::from(fb_height));
+    if x1 <= x0 || y1 <= y0 {
+        return Some(0);
+    }
+    let last_row = (y1 - 1 - y) as u128;
+    let row_end = (x1 - x) as u128 * bpp;
+    let clipped = last_row * stride + row_end;
+    (clipped <= READ_PIXELS_CAP).then_some(clipped)
+}
+
+impl Drop for MesaContext {
+    fn drop(&mut self) {
+        let current = current_id() == self.id;
+        let released = self.native.destroy(current);
+        if current || released {
+            set_current_id(0);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn read_pixels_extent_covers_rows_and_alignment() {
+        // 3 RGB pixels = 9 bytes, padded to 16 per row at alignment 8; last row unpadded.
+        assert_eq!(read_pixels_extent(0, 0, 3, 2, 0x1907, 0x1401, 4, 4), Some(16 + 9));
+        assert_eq!(read_pixels_extent(0, 0, 0, 5, GL_RGBA, GL_UNSIGNED_BYTE, 4, 4), Some(0));
+        assert_eq!(read_pixels_extent(0, 0, -1, 5, GL_RGBA, GL_UNSIGNED_BYTE, 4, 4), Some(0));
+        // Unknown format and type: 16 bytes a pixel.
+        assert_eq!(read_pixels_extent(0, 0, 2, 1, 0, 0, 4, 4), Some(32));
+    }
+
+    #[test]
+    fn huge_read_pixels_is_clipped_to_the_window() {
+        let (w, h) = (1 << 30, 1 << 30);
+        let n = read_pixels_extent(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, 4, 4);
+        assert_eq!(n, None, "4 rows of a 4 GiB stride do not fit the cap");
+        let n = read_pixels_extent(0, 0, 1 << 27, 1, GL_RGBA, GL_UNSIGNED_BYTE, 4, 4);
+        assert_eq!(n, Some(16), "one row: only the 4 pixels inside the window");
+        let n = read_pixels_extent(8, 0, 1 << 26, 1 << 26, GL_RGBA, GL_UNSIGNED_BYTE, 4, 4);
+        assert_eq!(n, Some(0), "starts right of the window");
+    }
+}
