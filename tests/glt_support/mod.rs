@@ -4,6 +4,8 @@
 #![allow(dead_code)]
 
 use minigl::gl::types::*;
+use minigl::gl::*;
+use minigl::glt::{pname_count, Arg, Call, Count, Elem, Param, Signature};
 use minigl::Gl;
 
 /// Logs each call as `glName(arg, arg, …)` with the Rust Debug text of the C values.
@@ -70,7 +72,7 @@ macro_rules! log_arg {
 
 macro_rules! log_gl {
     ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)?;)*) => {
-        #[allow(clippy::too_many_arguments)]
+        #[allow(clippy::too_many_arguments, unused_variables)]
         impl Gl for LogGl {
             $(
                 fn $method(&mut self $(, $p: minigl::gl_param_type!($kind $t))*) $(-> $ret)? {
@@ -115,4 +117,134 @@ impl Lcg {
             _ => m * 1000.0,
         }
     }
+}
+
+/// A value that fits the C type of an integer-like parameter.
+pub fn int_for(r: &mut Lcg, ty: Param) -> i64 {
+    match ty {
+        Param::Enum => match r.below(3) {
+            0 => ENUM_NAMES[r.below(ENUM_NAMES.len() as u64) as usize].1 as i64,
+            1 => r.below(1 << 32) as i64,
+            _ => r.range(0, 10),
+        },
+        Param::Bitfield => match r.below(2) {
+            0 => (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT) as i64,
+            _ => r.below(1 << 32) as i64,
+        },
+        Param::Bool => match r.below(3) {
+            0 => r.range(0, 255),
+            _ => r.range(0, 1),
+        },
+        Param::Int | Param::Sizei => r.range(i32::MIN as i64, i32::MAX as i64),
+        Param::Short => r.range(i16::MIN as i64, i16::MAX as i64),
+        Param::Byte => r.range(-128, 127),
+        Param::UByte => r.range(0, 255),
+        _ => unreachable!(),
+    }
+}
+
+pub fn elem_value(r: &mut Lcg, e: Elem, exact: bool) -> f64 {
+    match e {
+        Elem::F32 => float32(r, exact),
+        Elem::F64 => float64(r),
+        Elem::I32 => r.range(i32::MIN as i64, i32::MAX as i64) as f64,
+        Elem::I16 => r.range(i16::MIN as i64, i16::MAX as i64) as f64,
+        Elem::I8 => r.range(-128, 127) as f64,
+        Elem::U8 | Elem::Bool => r.range(0, 255) as f64,
+    }
+}
+
+/// A value for a GLfloat parameter: an exact f32 (as recorded), or a double
+/// within f32 range (as parsed from `0.1`), or an infinity; only exact f32
+/// values when `exact`.
+pub fn float32(r: &mut Lcg, exact: bool) -> f64 {
+    match r.below(8) {
+        0 => f64::INFINITY,
+        1 if !exact => r.float(),
+        2 if !exact => r.float() * 1e-300,
+        _ => f64::from(r.float() as f32),
+    }
+}
+
+pub fn float64(r: &mut Lcg) -> f64 {
+    match r.below(8) {
+        0 => f64::NEG_INFINITY,
+        1 => f64::from(r.float() as f32),
+        2 => r.float() * 1e250,
+        _ => r.float(),
+    }
+}
+
+/// A random call of `sig` as the parser would build it (Out lengths included).
+pub fn random_call(r: &mut Lcg, sig: &'static Signature, line: usize, exact: bool) -> Call {
+    let mut args: Vec<Arg> = Vec::new();
+    for (i, p) in sig.params.iter().enumerate() {
+        let arg = match *p {
+            Param::Float => Arg::Float(float32(r, exact)),
+            Param::Double => Arg::Float(float64(r)),
+            Param::Array(e, count) => {
+                let n = match count {
+                    Count::Fixed(n) => n,
+                    Count::ByPname(pi) => match args[pi] {
+                        Arg::Int(v) => {
+                            pname_count(sig.name, v as u32).unwrap_or(1 + r.below(5) as usize)
+                        }
+                        _ => unreachable!(),
+                    },
+                };
+                Arg::Array((0..n).map(|_| elem_value(r, e, exact)).collect())
+            }
+            Param::Out(_, count) => {
+                let n = match count {
+                    _ if sig.name == "glReadPixels" => {
+                        match (&args[2], &args[3], &args[4], &args[5]) {
+                            (Arg::Int(w), Arg::Int(h), Arg::Int(f), Arg::Int(t))
+                                if *w >= 0
+                                    && *h >= 0
+                                    && *f == GL_RGBA as i64
+                                    && *t == GL_UNSIGNED_BYTE as i64 =>
+                            {
+                                (w * h * 4) as usize
+                            }
+                            _ => 0,
+                        }
+                    }
+                    Count::Fixed(n) => n,
+                    Count::ByPname(pi) => match args[pi] {
+                        Arg::Int(v) => pname_count(sig.name, v as u32).unwrap_or(0),
+                        _ => unreachable!(),
+                    },
+                };
+                Arg::Out(n)
+            }
+            _ if sig.name == "glReadPixels" && i >= 2 => Arg::Int(match i {
+                2 | 3 => r.range(-2, 20),
+                4 => [GL_RGBA, GL_RGB][r.below(2) as usize] as i64,
+                _ => [GL_UNSIGNED_BYTE, GL_FLOAT][r.below(2) as usize] as i64,
+            }),
+            p if matches!(p, Param::Enum) && pname_like(sig, i) && r.below(2) == 0 => {
+                // A pname that the function knows, so that arrays get their exact count.
+                let known: Vec<u32> = ENUM_NAMES
+                    .iter()
+                    .map(|(_, v)| *v)
+                    .filter(|v| pname_count(sig.name, *v).is_some())
+                    .collect();
+                Arg::Int(known[r.below(known.len() as u64) as usize] as i64)
+            }
+            p => Arg::Int(int_for(r, p)),
+        };
+        args.push(arg);
+    }
+    Call {
+        func: sig,
+        args,
+        line,
+    }
+}
+
+/// True when parameter `i` of `sig` decides an array's count.
+pub fn pname_like(sig: &Signature, i: usize) -> bool {
+    sig.params.iter().any(|p| {
+        matches!(p, Param::Array(_, Count::ByPname(x)) | Param::Out(_, Count::ByPname(x)) if *x == i)
+    })
 }
