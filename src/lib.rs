@@ -4,5 +4,6 @@ pub mod api;
 pub mod gl;
 pub mod glt;
 pub mod glu;
+pub mod lecture;
 
 pub use api::Gl;
