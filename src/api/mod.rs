@@ -1,6 +1,22 @@
 //! The GL API layer: state, validation and error flags. Draw calls hand resolved
 //! state to [`crate::pipeline`].
+//!
+//! - [`context`]: the [`Context`], errors, `glBegin`/`glEnd`, vertices
+//! - [`transform`]: matrices, viewport, depth range, clip planes (GL 1.5 section 2.10-2.12)
+//! - [`lighting`]: lights, light model, materials (section 2.14)
+//! - [`raster_state`]: rasterization and fragment state, `glClear` (chapters 3-4)
+//! - [`query`]: enables and `glGet*` (chapter 6)
+//! - [`resolve`]: GL state → the pipeline's per-draw inputs
 
+pub mod context;
 pub mod functions;
+mod gl_impl;
+pub mod lighting;
+pub mod query;
+pub mod raster_state;
+pub mod resolve;
+pub mod state;
+pub mod transform;
 
+pub use context::{Context, ContextError, Unmodelled};
 pub use functions::Gl;

@@ -82,6 +82,10 @@ gl_enums! {
     // minigl extension (GL_WIN_phong_shading): per-fragment lighting.
     GL_PHONG_WIN = 0x80EA,
     GL_PHONG_HINT_WIN = 0x80EB,
+    // minigl extension: the lecture's reflection-vector specular term (glLightModeli).
+    GL_LIGHT_MODEL_SPECULAR_VECTOR_MINIGL = 0x6C00,
+    GL_HALF_VECTOR_MINIGL = 0x6C01,
+    GL_REFLECTION_VECTOR_MINIGL = 0x6C02,
     // Matrix modes.
     GL_MODELVIEW = 0x1700,
     GL_PROJECTION = 0x1701,

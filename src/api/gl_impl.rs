@@ -1,0 +1,461 @@
+//! `impl Gl for Context`: each GL entry point converts its arguments as GL 1.5 Table 2.9
+//! and section 2.14 define and calls the context's implementation of that concept.
+
+use super::context::Context;
+use super::query::GetValue;
+use crate::gl::*;
+use crate::glt::pname_count;
+use crate::math::Mat4;
+use crate::Gl;
+
+/// GL 1.5 Table 2.9: signed byte, short and int to [-1, 1] (`(2c + 1) / (2^b - 1)`).
+fn byte_to_float(b: i8) -> f32 {
+    (2.0 * f32::from(b) + 1.0) / 255.0
+}
+fn short_to_float(s: i16) -> f32 {
+    (2.0 * f32::from(s) + 1.0) / 65535.0
+}
+fn int_to_float(i: i32) -> f32 {
+    ((2.0 * f64::from(i) + 1.0) / 4294967295.0) as f32
+}
+fn ubyte_to_float(u: u8) -> f32 {
+    f32::from(u) / 255.0
+}
+
+fn mat_f64(m: &[f64; 16]) -> Mat4 {
+    m.map(|v| v as f32)
+}
+
+impl Context {
+    fn color_impl(&mut self, c: [f32; 4]) {
+        self.state.color = c;
+        if self.state.lighting.color_material {
+            self.apply_color_material();
+        }
+    }
+
+    fn normal_impl(&mut self, n: [f32; 3]) {
+        self.state.normal = n;
+    }
+
+    /// Checks that a `…v` array holds the values `pname` needs; `GL_INVALID_VALUE` if not
+    /// (C would read past the array; Rust slices cannot). Unknown pnames pass with one
+    /// value so that the call raises GL's own `GL_INVALID_ENUM`.
+    fn array_ok(&mut self, func: &str, pname: GLenum, len: usize) -> bool {
+        let need = pname_count(func, pname).unwrap_or(1);
+        if len < need {
+            self.set_error(GL_INVALID_VALUE);
+            false
+        } else {
+            true
+        }
+    }
+
+    fn write_out<T: Copy>(out: &mut [T], values: &[T]) {
+        for (o, v) in out.iter_mut().zip(values) {
+            *o = *v;
+        }
+    }
+
+    fn get_into<T: Copy>(&mut self, pname: GLenum, out: &mut [T], conv: impl Fn(&GetValue) -> Vec<T>) {
+        if let Some(v) = self.get_impl(pname) {
+            Self::write_out(out, &conv(&v));
+        }
+    }
+}
+
+/// Integer light and material colours map linearly to [-1, 1] (GL 1.5 section 2.14.2);
+/// other integer parameters convert directly.
+fn light_ints(pname: GLenum, p: &[i32]) -> Vec<f32> {
+    let colour = matches!(
+        pname,
+        GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_EMISSION | GL_AMBIENT_AND_DIFFUSE | GL_LIGHT_MODEL_AMBIENT
+    );
+    p.iter()
+        .map(|&i| if colour { ((2.0 * f64::from(i) + 1.0) / 4294967295.0) as f32 } else { i as f32 })
+        .collect()
+}
+
+impl Gl for Context {
+    fn begin(&mut self, mode: GLenum) {
+        self.begin_impl(mode);
+    }
+    fn end(&mut self) {
+        self.end_impl();
+    }
+    fn vertex2f(&mut self, x: f32, y: f32) {
+        self.vertex_impl(x, y, 0.0, 1.0);
+    }
+    fn vertex3f(&mut self, x: f32, y: f32, z: f32) {
+        self.vertex_impl(x, y, z, 1.0);
+    }
+    fn vertex4f(&mut self, x: f32, y: f32, z: f32, w: f32) {
+        self.vertex_impl(x, y, z, w);
+    }
+    fn vertex2d(&mut self, x: f64, y: f64) {
+        self.vertex_impl(x as f32, y as f32, 0.0, 1.0);
+    }
+    fn vertex3d(&mut self, x: f64, y: f64, z: f64) {
+        self.vertex_impl(x as f32, y as f32, z as f32, 1.0);
+    }
+    fn vertex4d(&mut self, x: f64, y: f64, z: f64, w: f64) {
+        self.vertex_impl(x as f32, y as f32, z as f32, w as f32);
+    }
+    fn vertex2i(&mut self, x: i32, y: i32) {
+        self.vertex_impl(x as f32, y as f32, 0.0, 1.0);
+    }
+    fn vertex3i(&mut self, x: i32, y: i32, z: i32) {
+        self.vertex_impl(x as f32, y as f32, z as f32, 1.0);
+    }
+    fn vertex4i(&mut self, x: i32, y: i32, z: i32, w: i32) {
+        self.vertex_impl(x as f32, y as f32, z as f32, w as f32);
+    }
+    fn vertex2s(&mut self, x: i16, y: i16) {
+        self.vertex_impl(f32::from(x), f32::from(y), 0.0, 1.0);
+    }
+    fn vertex3s(&mut self, x: i16, y: i16, z: i16) {
+        self.vertex_impl(f32::from(x), f32::from(y), f32::from(z), 1.0);
+    }
+    fn vertex4s(&mut self, x: i16, y: i16, z: i16, w: i16) {
+        self.vertex_impl(f32::from(x), f32::from(y), f32::from(z), f32::from(w));
+    }
+    fn vertex2fv(&mut self, v: &[f32; 2]) {
+        self.vertex2f(v[0], v[1]);
+    }
+    fn vertex3fv(&mut self, v: &[f32; 3]) {
+        self.vertex3f(v[0], v[1], v[2]);
+    }
+    fn vertex4fv(&mut self, v: &[f32; 4]) {
+        self.vertex4f(v[0], v[1], v[2], v[3]);
+    }
+    fn vertex2dv(&mut self, v: &[f64; 2]) {
+        self.vertex2d(v[0], v[1]);
+    }
+    fn vertex3dv(&mut self, v: &[f64; 3]) {
+        self.vertex3d(v[0], v[1], v[2]);
+    }
+    fn vertex4dv(&mut self, v: &[f64; 4]) {
+        self.vertex4d(v[0], v[1], v[2], v[3]);
+    }
+    fn vertex2iv(&mut self, v: &[i32; 2]) {
+        self.vertex2i(v[0], v[1]);
+    }
+    fn vertex3iv(&mut self, v: &[i32; 3]) {
+        self.vertex3i(v[0], v[1], v[2]);
+    }
+    fn vertex4iv(&mut self, v: &[i32; 4]) {
+        self.vertex4i(v[0], v[1], v[2], v[3]);
+    }
+    fn vertex2sv(&mut self, v: &[i16; 2]) {
+        self.vertex2s(v[0], v[1]);
+    }
+    fn vertex3sv(&mut self, v: &[i16; 3]) {
+        self.vertex3s(v[0], v[1], v[2]);
+    }
+    fn vertex4sv(&mut self, v: &[i16; 4]) {
+        self.vertex4s(v[0], v[1], v[2], v[3]);
+    }
+    fn normal3f(&mut self, x: f32, y: f32, z: f32) {
+        self.normal_impl([x, y, z]);
+    }
+    fn normal3d(&mut self, x: f64, y: f64, z: f64) {
+        self.normal_impl([x as f32, y as f32, z as f32]);
+    }
+    fn normal3b(&mut self, x: i8, y: i8, z: i8) {
+        self.normal_impl([byte_to_float(x), byte_to_float(y), byte_to_float(z)]);
+    }
+    fn normal3s(&mut self, x: i16, y: i16, z: i16) {
+        self.normal_impl([short_to_float(x), short_to_float(y), short_to_float(z)]);
+    }
+    fn normal3i(&mut self, x: i32, y: i32, z: i32) {
+        self.normal_impl([int_to_float(x), int_to_float(y), int_to_float(z)]);
+    }
+    fn normal3fv(&mut self, v: &[f32; 3]) {
+        self.normal3f(v[0], v[1], v[2]);
+    }
+    fn normal3dv(&mut self, v: &[f64; 3]) {
+        self.normal3d(v[0], v[1], v[2]);
+    }
+    fn normal3bv(&mut self, v: &[i8; 3]) {
+        self.normal3b(v[0], v[1], v[2]);
+    }
+    fn normal3sv(&mut self, v: &[i16; 3]) {
+        self.normal3s(v[0], v[1], v[2]);
+    }
+    fn normal3iv(&mut self, v: &[i32; 3]) {
+        self.normal3i(v[0], v[1], v[2]);
+    }
+    fn color3f(&mut self, r: f32, g: f32, b: f32) {
+        self.color_impl([r, g, b, 1.0]);
+    }
+    fn color4f(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        self.color_impl([r, g, b, a]);
+    }
+    fn color3d(&mut self, r: f64, g: f64, b: f64) {
+        self.color_impl([r as f32, g as f32, b as f32, 1.0]);
+    }
+    fn color4d(&mut self, r: f64, g: f64, b: f64, a: f64) {
+        self.color_impl([r as f32, g as f32, b as f32, a as f32]);
+    }
+    fn color3ub(&mut self, r: u8, g: u8, b: u8) {
+        self.color_impl([ubyte_to_float(r), ubyte_to_float(g), ubyte_to_float(b), 1.0]);
+    }
+    fn color4ub(&mut self, r: u8, g: u8, b: u8, a: u8) {
+        self.color_impl([ubyte_to_float(r), ubyte_to_float(g), ubyte_to_float(b), ubyte_to_float(a)]);
+    }
+    fn color3fv(&mut self, v: &[f32; 3]) {
+        self.color3f(v[0], v[1], v[2]);
+    }
+    fn color4fv(&mut self, v: &[f32; 4]) {
+        self.color4f(v[0], v[1], v[2], v[3]);
+    }
+    fn color3dv(&mut self, v: &[f64; 3]) {
+        self.color3d(v[0], v[1], v[2]);
+    }
+    fn color4dv(&mut self, v: &[f64; 4]) {
+        self.color4d(v[0], v[1], v[2], v[3]);
+    }
+    fn color3ubv(&mut self, v: &[u8; 3]) {
+        self.color3ub(v[0], v[1], v[2]);
+    }
+    fn color4ubv(&mut self, v: &[u8; 4]) {
+        self.color4ub(v[0], v[1], v[2], v[3]);
+    }
+    fn matrix_mode(&mut self, mode: GLenum) {
+        self.matrix_mode_impl(mode);
+    }
+    fn load_identity(&mut self) {
+        self.load_matrix_impl(crate::math::IDENTITY);
+    }
+    fn load_matrixf(&mut self, m: &[f32; 16]) {
+        self.load_matrix_impl(*m);
+    }
+    fn load_matrixd(&mut self, m: &[f64; 16]) {
+        self.load_matrix_impl(mat_f64(m));
+    }
+    fn mult_matrixf(&mut self, m: &[f32; 16]) {
+        self.mult_matrix_impl(*m);
+    }
+    fn mult_matrixd(&mut self, m: &[f64; 16]) {
+        self.mult_matrix_impl(mat_f64(m));
+    }
+    fn push_matrix(&mut self) {
+        self.push_matrix_impl();
+    }
+    fn pop_matrix(&mut self) {
+        self.pop_matrix_impl();
+    }
+    fn translatef(&mut self, x: f32, y: f32, z: f32) {
+        self.with_matrix(|m| crate::math::translate(m, x, y, z));
+    }
+    fn translated(&mut self, x: f64, y: f64, z: f64) {
+        self.translatef(x as f32, y as f32, z as f32);
+    }
+    fn rotatef(&mut self, angle: f32, x: f32, y: f32, z: f32) {
+        self.rotate_impl(angle, x, y, z);
+    }
+    fn rotated(&mut self, angle: f64, x: f64, y: f64, z: f64) {
+        self.rotate_impl(angle as f32, x as f32, y as f32, z as f32);
+    }
+    fn scalef(&mut self, x: f32, y: f32, z: f32) {
+        self.with_matrix(|m| crate::math::scale(m, x, y, z));
+    }
+    fn scaled(&mut self, x: f64, y: f64, z: f64) {
+        self.scalef(x as f32, y as f32, z as f32);
+    }
+    fn frustum(&mut self, left: f64, right: f64, bottom: f64, top: f64, near: f64, far: f64) {
+        self.frustum_impl(left, right, bottom, top, near, far);
+    }
+    fn ortho(&mut self, left: f64, right: f64, bottom: f64, top: f64, near: f64, far: f64) {
+        self.ortho_impl(left, right, bottom, top, near, far);
+    }
+    fn viewport(&mut self, x: i32, y: i32, width: i32, height: i32) {
+        self.viewport_impl(x, y, width, height);
+    }
+    fn depth_range(&mut self, near: f64, far: f64) {
+        self.depth_range_impl(near, far);
+    }
+    fn clip_plane(&mut self, plane: GLenum, equation: &[f64; 4]) {
+        self.clip_plane_impl(plane, *equation);
+    }
+    fn lightf(&mut self, light: GLenum, pname: GLenum, param: f32) {
+        if pname_count("glLightf", pname).is_some_and(|n| n > 1) {
+            self.set_error(GL_INVALID_ENUM);
+            return;
+        }
+        self.light_impl(light, pname, &[param]);
+    }
+    fn lighti(&mut self, light: GLenum, pname: GLenum, param: i32) {
+        self.lightf(light, pname, param as f32);
+    }
+    fn lightfv(&mut self, light: GLenum, pname: GLenum, params: &[f32]) {
+        if self.array_ok("glLightfv", pname, params.len()) {
+            self.light_impl(light, pname, params);
+        }
+    }
+    fn lightiv(&mut self, light: GLenum, pname: GLenum, params: &[i32]) {
+        if self.array_ok("glLightiv", pname, params.len()) {
+            self.light_impl(light, pname, &light_ints(pname, params));
+        }
+    }
+    fn light_modelf(&mut self, pname: GLenum, param: f32) {
+        if pname == GL_LIGHT_MODEL_AMBIENT {
+            self.set_error(GL_INVALID_ENUM);
+            return;
+        }
+        self.light_model_impl(pname, &[param]);
+    }
+    fn light_modeli(&mut self, pname: GLenum, param: i32) {
+        self.light_modelf(pname, param as f32);
+    }
+    fn light_modelfv(&mut self, pname: GLenum, params: &[f32]) {
+        if self.array_ok("glLightModelfv", pname, params.len()) {
+            self.light_model_impl(pname, params);
+        }
+    }
+    fn light_modeliv(&mut self, pname: GLenum, params: &[i32]) {
+        if self.array_ok("glLightModeliv", pname, params.len()) {
+            self.light_model_impl(pname, &light_ints(pname, params));
+        }
+    }
+    fn materialf(&mut self, face: GLenum, pname: GLenum, param: f32) {
+        if pname != GL_SHININESS {
+            self.set_error(GL_INVALID_ENUM);
+            return;
+        }
+        self.material_impl(face, pname, &[param]);
+    }
+    fn materiali(&mut self, face: GLenum, pname: GLenum, param: i32) {
+        self.materialf(face, pname, param as f32);
+    }
+    fn materialfv(&mut self, face: GLenum, pname: GLenum, params: &[f32]) {
+        if self.array_ok("glMaterialfv", pname, params.len()) {
+            self.material_impl(face, pname, params);
+        }
+    }
+    fn materialiv(&mut self, face: GLenum, pname: GLenum, params: &[i32]) {
+        if self.array_ok("glMaterialiv", pname, params.len()) {
+            self.material_impl(face, pname, &light_ints(pname, params));
+        }
+    }
+    fn color_material(&mut self, face: GLenum, mode: GLenum) {
+        self.color_material_impl(face, mode);
+    }
+    fn shade_model(&mut self, mode: GLenum) {
+        self.shade_model_impl(mode);
+    }
+    fn point_size(&mut self, size: f32) {
+        self.point_size_impl(size);
+    }
+    fn line_width(&mut self, width: f32) {
+        self.line_width_impl(width);
+    }
+    fn cull_face(&mut self, mode: GLenum) {
+        self.cull_face_impl(mode);
+    }
+    fn front_face(&mut self, mode: GLenum) {
+        self.front_face_impl(mode);
+    }
+    fn polygon_mode(&mut self, face: GLenum, mode: GLenum) {
+        self.polygon_mode_impl(face, mode);
+    }
+    fn polygon_offset(&mut self, factor: f32, units: f32) {
+        self.polygon_offset_impl(factor, units);
+    }
+    fn hint(&mut self, target: GLenum, mode: GLenum) {
+        self.hint_impl(target, mode);
+    }
+    fn scissor(&mut self, x: i32, y: i32, width: i32, height: i32) {
+        self.scissor_impl(x, y, width, height);
+    }
+    fn depth_func(&mut self, func: GLenum) {
+        self.depth_func_impl(func);
+    }
+    fn depth_mask(&mut self, flag: GLboolean) {
+        self.depth_mask_impl(flag);
+    }
+    fn blend_func(&mut self, sfactor: GLenum, dfactor: GLenum) {
+        self.blend_func_impl(sfactor, dfactor);
+    }
+    fn color_mask(&mut self, r: GLboolean, g: GLboolean, b: GLboolean, a: GLboolean) {
+        self.color_mask_impl(r, g, b, a);
+    }
+    fn clear(&mut self, mask: GLbitfield) {
+        self.clear_impl(mask);
+    }
+    fn clear_color(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        self.clear_color_impl(r, g, b, a);
+    }
+    fn clear_depth(&mut self, depth: f64) {
+        self.clear_depth_impl(depth);
+    }
+    fn read_pixels(&mut self, x: i32, y: i32, width: i32, height: i32, format: GLenum, ty: GLenum, pixels: &mut [u8]) {
+        self.read_pixels_impl(x, y, width, height, format, ty, pixels);
+    }
+    fn flush(&mut self) {
+        // Rendering completes within each call; nothing is queued.
+        self.inside_begin_end();
+    }
+    fn finish(&mut self) {
+        self.inside_begin_end();
+    }
+    fn enable(&mut self, cap: GLenum) {
+        self.set_enabled(cap, true);
+    }
+    fn disable(&mut self, cap: GLenum) {
+        self.set_enabled(cap, false);
+    }
+    fn is_enabled(&mut self, cap: GLenum) -> GLboolean {
+        GLboolean::from(self.is_enabled_impl(cap))
+    }
+    fn get_error(&mut self) -> GLenum {
+        self.get_error_impl()
+    }
+    fn get_floatv(&mut self, pname: GLenum, params: &mut [f32]) {
+        self.get_into(pname, params, |v| v.floats().iter().map(|&f| f as f32).collect());
+    }
+    fn get_doublev(&mut self, pname: GLenum, params: &mut [f64]) {
+        self.get_into(pname, params, |v| v.floats());
+    }
+    fn get_integerv(&mut self, pname: GLenum, params: &mut [i32]) {
+        self.get_into(pname, params, |v| v.ints().iter().map(|&i| i as i32).collect());
+    }
+    fn get_booleanv(&mut self, pname: GLenum, params: &mut [GLboolean]) {
+        self.get_into(pname, params, |v| v.bools().iter().map(|&b| GLboolean::from(b)).collect());
+    }
+    fn get_lightfv(&mut self, light: GLenum, pname: GLenum, params: &mut [f32]) {
+        if let Some(v) = self.get_light_impl(light, pname) {
+            Self::write_out(params, &v);
+        }
+    }
+    fn get_materialfv(&mut self, face: GLenum, pname: GLenum, params: &mut [f32]) {
+        if let Some(v) = self.get_material_impl(face, pname) {
+            Self::write_out(params, &v);
+        }
+    }
+    fn get_clip_plane(&mut self, plane: GLenum, equation: &mut [f64; 4]) {
+        if let Some(v) = self.get_clip_plane_impl(plane) {
+            *equation = v;
+        }
+    }
+    fn glu_perspective(&mut self, fovy: f64, aspect: f64, near: f64, far: f64) {
+        crate::glu::perspective(self, fovy, aspect, near, far);
+    }
+    fn glu_look_at(
+        &mut self,
+        eye_x: f64,
+        eye_y: f64,
+        eye_z: f64,
+        center_x: f64,
+        center_y: f64,
+        center_z: f64,
+        up_x: f64,
+        up_y: f64,
+        up_z: f64,
+    ) {
+        crate::glu::look_at(self, eye_x, eye_y, eye_z, center_x, center_y, center_z, up_x, up_y, up_z);
+    }
+    fn glu_ortho2d(&mut self, left: f64, right: f64, bottom: f64, top: f64) {
+        crate::glu::ortho2d(self, left, right, bottom, top);
+    }
+}

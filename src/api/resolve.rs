@@ -1,0 +1,125 @@
+//! Resolving GL state into the pipeline's per-draw inputs, once per state change
+//! (vertex stage) or per `glEnd` (raster and fragment stages).
+
+use super::context::Context;
+use crate::gl::*;
+use crate::math::{self, invert};
+use crate::pipeline::clip::ClipPlanes;
+use crate::pipeline::fragment::{color_write_mask, BlendFunc, Factor};
+use crate::pipeline::lighting::LightSetup;
+use crate::pipeline::vertex::VertexSetup;
+use crate::pipeline::{DepthMode, DrawState, FillMode, Shading};
+
+fn fill_mode(mode: GLenum) -> FillMode {
+    match mode {
+        GL_POINT => FillMode::Point,
+        GL_LINE => FillMode::Line,
+        _ => FillMode::Fill,
+    }
+}
+
+impl Context {
+    /// The per-vertex stage's state: matrices, normal matrix, lights and materials.
+    pub(crate) fn resolve_vertex_setup(&self) -> VertexSetup {
+        let st = &self.state;
+        let mv = *st.modelview();
+        let mvp = math::mul(st.projection(), &mv);
+        // Normals transform by the inverse transpose of the upper 3×3 (GL 1.5 section 2.10.3).
+        let inv = invert(&mv).unwrap_or(math::IDENTITY);
+        let normal_matrix = [
+            [inv[0], inv[4], inv[8]],
+            [inv[1], inv[5], inv[9]],
+            [inv[2], inv[6], inv[10]],
+        ];
+        let rescale = if st.lighting.rescale_normal && !st.lighting.normalize {
+            let s = (inv[2] * inv[2] + inv[6] * inv[6] + inv[10] * inv[10]).sqrt();
+            if s > 0.0 && s.is_finite() {
+                1.0 / s
+            } else {
+                1.0
+            }
+        } else {
+            1.0
+        };
+        let lit = st.lighting.enabled;
+        let per_fragment = st.shade_model == GL_PHONG_WIN && lit;
+        let lighting = lit.then(|| LightSetup::new(&st.lighting, &st.lighting.material));
+        VertexSetup {
+            modelview: mv,
+            mvp,
+            normal_matrix,
+            rescale,
+            normalize: st.lighting.normalize || per_fragment,
+            lighting,
+            two_side: lit && st.lighting.two_side,
+            separate_specular: lit && st.lighting.separate_specular && !per_fragment,
+            need_eye: lit || st.clip_enabled.iter().any(|e| *e),
+            per_fragment,
+        }
+    }
+
+    /// The raster and fragment stages' state for one draw.
+    pub(crate) fn draw_state(&self) -> DrawState {
+        let st = &self.state;
+        let [vx, vy, vw, vh] = st.viewport;
+        let (n, f) = (st.depth_range[0] as f32, st.depth_range[1] as f32);
+        let vp_scale = [vw as f32 / 2.0, vh as f32 / 2.0, (f - n) / 2.0];
+        let vp_translate = [vx as f32 + vw as f32 / 2.0, vy as f32 + vh as f32 / 2.0, (n + f) / 2.0];
+        let mut rect = [0, 0, i64::from(self.fb.width), i64::from(self.fb.height)];
+        if st.scissor_enabled {
+            let [sx, sy, sw, sh] = st.scissor.map(i64::from);
+            rect = [rect[0].max(sx), rect[1].max(sy), rect[2].min(sx + sw), rect[3].min(sy + sh)];
+        }
+        let user = st
+            .clip_planes
+            .iter()
+            .zip(st.clip_enabled.iter())
+            .filter(|(_, e)| **e)
+            .map(|(p, _)| p.map(|c| c as f32))
+            .collect();
+        let cull = if st.cull_enabled {
+            match st.cull_mode {
+                GL_FRONT => [true, false],
+                GL_BACK => [false, true],
+                _ => [true, true],
+            }
+        } else {
+            [false, false]
+        };
+        let lit = st.lighting.enabled;
+        let shading = match st.shade_model {
+            GL_FLAT => Shading::Flat,
+            GL_PHONG_WIN if lit => Shading::Phong,
+            _ => Shading::Smooth,
+        };
+        let offset = |i: usize| st.offset_enabled[i].then_some((st.polygon_offset[0], st.polygon_offset[1]));
+        let blend = st.blend.then(|| BlendFunc {
+            src: Factor::from_gl(st.blend_func[0], true).unwrap_or(Factor::One),
+            dst: Factor::from_gl(st.blend_func[1], true).unwrap_or(Factor::Zero),
+        });
+        DrawState {
+            vp_scale,
+            vp_translate,
+            rect,
+            planes: ClipPlanes { user },
+            cull,
+            front_ccw: st.front_face == GL_CCW,
+            fill: [fill_mode(st.polygon_mode[0]), fill_mode(st.polygon_mode[1])],
+            offset: [offset(2), offset(1), offset(0)],
+            shading,
+            two_side: lit && st.lighting.two_side,
+            separate_specular: lit && st.lighting.separate_specular && shading != Shading::Phong,
+            // Mesa interpolates perspective-correctly whatever the hint (GL 1.5 section 5.6: hints
+            // may be ignored); the `fast` profile honours GL_FASTEST.
+            perspective: true,
+            depth: if st.depth_test { DepthMode::Test(st.depth_func) } else { DepthMode::Off },
+            depth_write: st.depth_mask,
+            blend,
+            color_mask: color_write_mask(st.color_mask),
+            point_size: st.point_size,
+            line_width: st.line_width,
+            lights: (shading == Shading::Phong)
+                .then(|| LightSetup::new(&st.lighting, &st.lighting.material)),
+        }
+    }
+}

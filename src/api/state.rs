@@ -1,0 +1,256 @@
+//! All GL state minigl models, with GL's initial values (GL 1.5 chapter 6, Tables 6.5-6.31).
+
+use crate::gl::*;
+use crate::math::{Mat4, IDENTITY};
+
+/// Depth of the modelview and projection stacks (`GL_MAX_*_STACK_DEPTH`, Mesa's 32).
+pub const MAX_STACK_DEPTH: usize = 32;
+/// Number of lights (`GL_MAX_LIGHTS`).
+pub const MAX_LIGHTS: usize = 8;
+/// Number of user clip planes (`GL_MAX_CLIP_PLANES`): 8, as Mesa (GL 1.x requires at least 6;
+/// planes 6 and 7 are `GL_CLIP_PLANE0 + 6` and `+ 7`).
+pub const MAX_CLIP_PLANES: usize = 8;
+
+/// One light source (GL 1.5 section 2.14.1, Table 2.10); positions and directions in eye coordinates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LightState {
+    /// `GL_LIGHTi` enabled.
+    pub enabled: bool,
+    /// `GL_AMBIENT`.
+    pub ambient: [f32; 4],
+    /// `GL_DIFFUSE`.
+    pub diffuse: [f32; 4],
+    /// `GL_SPECULAR`.
+    pub specular: [f32; 4],
+    /// `GL_POSITION`, transformed by the modelview matrix when it was set.
+    pub position: [f32; 4],
+    /// `GL_SPOT_DIRECTION`, transformed by the upper 3×3 of the modelview matrix.
+    pub spot_direction: [f32; 3],
+    /// `GL_SPOT_EXPONENT`, [0, 128].
+    pub spot_exponent: f32,
+    /// `GL_SPOT_CUTOFF`, [0, 90] or 180.
+    pub spot_cutoff: f32,
+    /// `GL_CONSTANT_ATTENUATION`, `GL_LINEAR_ATTENUATION`, `GL_QUADRATIC_ATTENUATION`.
+    pub attenuation: [f32; 3],
+}
+
+impl LightState {
+    fn initial(index: usize) -> LightState {
+        let on = if index == 0 { 1.0 } else { 0.0 };
+        LightState {
+            enabled: false,
+            ambient: [0.0, 0.0, 0.0, 1.0],
+            diffuse: [on, on, on, 1.0],
+            specular: [on, on, on, 1.0],
+            position: [0.0, 0.0, 1.0, 0.0],
+            spot_direction: [0.0, 0.0, -1.0],
+            spot_exponent: 0.0,
+            spot_cutoff: 180.0,
+            attenuation: [1.0, 0.0, 0.0],
+        }
+    }
+}
+
+/// Material parameters of one face (GL 1.5 Table 2.8).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MaterialState {
+    /// `GL_AMBIENT`.
+    pub ambient: [f32; 4],
+    /// `GL_DIFFUSE`.
+    pub diffuse: [f32; 4],
+    /// `GL_SPECULAR`.
+    pub specular: [f32; 4],
+    /// `GL_EMISSION`.
+    pub emission: [f32; 4],
+    /// `GL_SHININESS`, [0, 128].
+    pub shininess: f32,
+}
+
+impl Default for MaterialState {
+    fn default() -> Self {
+        MaterialState {
+            ambient: [0.2, 0.2, 0.2, 1.0],
+            diffuse: [0.8, 0.8, 0.8, 1.0],
+            specular: [0.0, 0.0, 0.0, 1.0],
+            emission: [0.0, 0.0, 0.0, 1.0],
+            shininess: 0.0,
+        }
+    }
+}
+
+/// Which specular vector the lighting equation uses: GL's half vector (Blinn), or the
+/// lecture's mirror vector `R = 2(N·L)N - L` (minigl extension, see [`GL_LIGHT_MODEL_SPECULAR_VECTOR_MINIGL`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SpecularVector {
+    /// `(N·H)^n`, GL 1.5 equation 2.5.
+    Half,
+    /// `(R·V)^n`, the lecture's Phong model.
+    Reflection,
+}
+
+/// Lighting state (GL 1.5 section 2.14).
+#[derive(Clone, Debug, PartialEq)]
+pub struct LightingState {
+    /// `GL_LIGHTING` enabled.
+    pub enabled: bool,
+    /// The eight lights.
+    pub lights: [LightState; MAX_LIGHTS],
+    /// Front (0) and back (1) materials.
+    pub material: [MaterialState; 2],
+    /// `GL_LIGHT_MODEL_AMBIENT`.
+    pub model_ambient: [f32; 4],
+    /// `GL_LIGHT_MODEL_LOCAL_VIEWER`.
+    pub local_viewer: bool,
+    /// `GL_LIGHT_MODEL_TWO_SIDE`.
+    pub two_side: bool,
+    /// `GL_LIGHT_MODEL_COLOR_CONTROL` is `GL_SEPARATE_SPECULAR_COLOR`.
+    pub separate_specular: bool,
+    /// minigl extension: the specular vector.
+    pub specular_vector: SpecularVector,
+    /// `GL_COLOR_MATERIAL` enabled.
+    pub color_material: bool,
+    /// `glColorMaterial` face.
+    pub color_material_face: GLenum,
+    /// `glColorMaterial` mode.
+    pub color_material_mode: GLenum,
+    /// `GL_NORMALIZE` enabled.
+    pub normalize: bool,
+    /// `GL_RESCALE_NORMAL` enabled.
+    pub rescale_normal: bool,
+}
+
+/// The whole modelled GL state.
+#[derive(Clone, Debug)]
+pub struct State {
+    /// `GL_MATRIX_MODE`.
+    pub matrix_mode: GLenum,
+    /// Modelview stack, top last.
+    pub modelview: Vec<Mat4>,
+    /// Projection stack, top last.
+    pub projection: Vec<Mat4>,
+    /// `GL_VIEWPORT` x, y, width, height.
+    pub viewport: [i32; 4],
+    /// `GL_DEPTH_RANGE` near, far (clamped to [0, 1]).
+    pub depth_range: [f64; 2],
+    /// `GL_CURRENT_COLOR`.
+    pub color: [f32; 4],
+    /// `GL_CURRENT_NORMAL`.
+    pub normal: [f32; 3],
+    /// Lights, materials, light model.
+    pub lighting: LightingState,
+    /// `GL_SHADE_MODEL`: `GL_FLAT`, `GL_SMOOTH` or `GL_PHONG_WIN`.
+    pub shade_model: GLenum,
+    /// `GL_POINT_SIZE`.
+    pub point_size: f32,
+    /// `GL_LINE_WIDTH`.
+    pub line_width: f32,
+    /// `GL_CULL_FACE` enabled.
+    pub cull_enabled: bool,
+    /// `GL_CULL_FACE_MODE`.
+    pub cull_mode: GLenum,
+    /// `GL_FRONT_FACE`.
+    pub front_face: GLenum,
+    /// `GL_POLYGON_MODE` for front and back faces.
+    pub polygon_mode: [GLenum; 2],
+    /// `glPolygonOffset` factor and units.
+    pub polygon_offset: [f32; 2],
+    /// `GL_POLYGON_OFFSET_POINT`, `_LINE`, `_FILL` enabled.
+    pub offset_enabled: [bool; 3],
+    /// `GL_PERSPECTIVE_CORRECTION_HINT`.
+    pub perspective_hint: GLenum,
+    /// Other hint targets GL accepts: point, line, polygon smooth, fog.
+    pub other_hints: [GLenum; 4],
+    /// `GL_SCISSOR_TEST` enabled.
+    pub scissor_enabled: bool,
+    /// `GL_SCISSOR_BOX`.
+    pub scissor: [i32; 4],
+    /// `GL_DEPTH_TEST` enabled.
+    pub depth_test: bool,
+    /// `GL_DEPTH_FUNC`.
+    pub depth_func: GLenum,
+    /// `GL_DEPTH_WRITEMASK`.
+    pub depth_mask: bool,
+    /// `GL_BLEND` enabled.
+    pub blend: bool,
+    /// `GL_BLEND_SRC`, `GL_BLEND_DST`.
+    pub blend_func: [GLenum; 2],
+    /// `GL_COLOR_WRITEMASK`.
+    pub color_mask: [bool; 4],
+    /// `GL_COLOR_CLEAR_VALUE` (clamped).
+    pub clear_color: [f32; 4],
+    /// `GL_DEPTH_CLEAR_VALUE` (clamped).
+    pub clear_depth: f64,
+    /// User clip planes in eye coordinates.
+    pub clip_planes: [[f64; 4]; MAX_CLIP_PLANES],
+    /// `GL_CLIP_PLANEi` enabled.
+    pub clip_enabled: [bool; MAX_CLIP_PLANES],
+    /// `GL_DITHER` (enabled initially; dithering does nothing at 8 bits a channel).
+    pub dither: bool,
+    /// `GL_POLYGON_SMOOTH` (stored; it changes no pixel, as on Mesa).
+    pub polygon_smooth: bool,
+}
+
+impl State {
+    /// GL's initial state for a window of `width` × `height`.
+    pub fn new(width: u32, height: u32) -> State {
+        State {
+            matrix_mode: GL_MODELVIEW,
+            modelview: vec![IDENTITY],
+            projection: vec![IDENTITY],
+            viewport: [0, 0, width as i32, height as i32],
+            depth_range: [0.0, 1.0],
+            color: [1.0; 4],
+            normal: [0.0, 0.0, 1.0],
+            lighting: LightingState {
+                enabled: false,
+                lights: std::array::from_fn(LightState::initial),
+                material: [MaterialState::default(); 2],
+                model_ambient: [0.2, 0.2, 0.2, 1.0],
+                local_viewer: false,
+                two_side: false,
+                separate_specular: false,
+                specular_vector: SpecularVector::Half,
+                color_material: false,
+                color_material_face: GL_FRONT_AND_BACK,
+                color_material_mode: GL_AMBIENT_AND_DIFFUSE,
+                normalize: false,
+                rescale_normal: false,
+            },
+            shade_model: GL_SMOOTH,
+            point_size: 1.0,
+            line_width: 1.0,
+            cull_enabled: false,
+            cull_mode: GL_BACK,
+            front_face: GL_CCW,
+            polygon_mode: [GL_FILL, GL_FILL],
+            polygon_offset: [0.0, 0.0],
+            offset_enabled: [false; 3],
+            perspective_hint: GL_DONT_CARE,
+            other_hints: [GL_DONT_CARE; 4],
+            scissor_enabled: false,
+            scissor: [0, 0, width as i32, height as i32],
+            depth_test: false,
+            depth_func: GL_LESS,
+            depth_mask: true,
+            blend: false,
+            blend_func: [GL_ONE, GL_ZERO],
+            color_mask: [true; 4],
+            clear_color: [0.0; 4],
+            clear_depth: 1.0,
+            clip_planes: [[0.0; 4]; MAX_CLIP_PLANES],
+            clip_enabled: [false; MAX_CLIP_PLANES],
+            dither: true,
+            polygon_smooth: false,
+        }
+    }
+
+    /// The top of the modelview stack.
+    pub fn modelview(&self) -> &Mat4 {
+        self.modelview.last().expect("stack never empty")
+    }
+
+    /// The top of the projection stack.
+    pub fn projection(&self) -> &Mat4 {
+        self.projection.last().expect("stack never empty")
+    }
+}

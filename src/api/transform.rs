@@ -1,0 +1,165 @@
+//! Coordinate transformations (GL 1.5 section 2.10): matrix mode and stacks, the
+//! matrix builders, viewport and depth range, user clip planes (section 2.12).
+
+use super::context::Context;
+use super::state::{MAX_CLIP_PLANES, MAX_STACK_DEPTH};
+use crate::framebuffer::MAX_VIEWPORT_DIM;
+use crate::gl::*;
+use crate::math::{self, Mat4};
+
+impl Context {
+    /// The current matrix stack, or `None` when the matrix mode is outside the subset.
+    fn stack(&mut self) -> Option<&mut Vec<Mat4>> {
+        match self.state.matrix_mode {
+            GL_MODELVIEW => Some(&mut self.state.modelview),
+            GL_PROJECTION => Some(&mut self.state.projection),
+            _ => None,
+        }
+    }
+
+    /// Applies `f` to the top of the current stack (outside Begin/End).
+    pub(crate) fn with_matrix(&mut self, f: impl FnOnce(&mut Mat4)) {
+        if self.inside_begin_end() {
+            return;
+        }
+        if let Some(stack) = self.stack() {
+            f(stack.last_mut().expect("stack never empty"));
+        }
+        self.invalidate();
+    }
+
+    pub(crate) fn matrix_mode_impl(&mut self, mode: GLenum) {
+        if self.inside_begin_end() {
+            return;
+        }
+        match mode {
+            GL_MODELVIEW | GL_PROJECTION => self.state.matrix_mode = mode,
+            GL_TEXTURE => {
+                self.set_unmodelled("glMatrixMode", "GL_TEXTURE".into());
+                self.state.matrix_mode = mode;
+            }
+            _ => self.set_error(GL_INVALID_ENUM),
+        }
+    }
+
+    pub(crate) fn load_matrix_impl(&mut self, m: Mat4) {
+        self.with_matrix(|top| *top = m);
+    }
+
+    pub(crate) fn mult_matrix_impl(&mut self, m: Mat4) {
+        self.with_matrix(|top| *top = math::mul(top, &m));
+    }
+
+    pub(crate) fn push_matrix_impl(&mut self) {
+        if self.inside_begin_end() {
+            return;
+        }
+        let Some(stack) = self.stack() else { return };
+        if stack.len() >= MAX_STACK_DEPTH {
+            self.set_error(GL_STACK_OVERFLOW);
+            return;
+        }
+        let top = *stack.last().expect("stack never empty");
+        stack.push(top);
+    }
+
+    pub(crate) fn pop_matrix_impl(&mut self) {
+        if self.inside_begin_end() {
+            return;
+        }
+        let Some(stack) = self.stack() else { return };
+        if stack.len() <= 1 {
+            self.set_error(GL_STACK_UNDERFLOW);
+            return;
+        }
+        stack.pop();
+        self.invalidate();
+    }
+
+    pub(crate) fn rotate_impl(&mut self, angle: f32, x: f32, y: f32, z: f32) {
+        if self.inside_begin_end() {
+            return;
+        }
+        if let Some(r) = math::rotation(angle, x, y, z) {
+            self.mult_matrix_impl(r);
+        }
+    }
+
+    /// `glFrustum` (GL 1.5 section 2.10.2): `GL_INVALID_VALUE` for non-positive near or far,
+    /// or for left = right, bottom = top, near = far.
+    pub(crate) fn frustum_impl(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+        if self.inside_begin_end() {
+            return;
+        }
+        if n <= 0.0 || f <= 0.0 || l == r || b == t || n == f {
+            self.set_error(GL_INVALID_VALUE);
+            return;
+        }
+        let m = math::frustum(l as f32, r as f32, b as f32, t as f32, n as f32, f as f32);
+        self.mult_matrix_impl(m);
+    }
+
+    /// `glOrtho`: `GL_INVALID_VALUE` for left = right, bottom = top or near = far.
+    pub(crate) fn ortho_impl(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+        if self.inside_begin_end() {
+            return;
+        }
+        if l == r || b == t || n == f {
+            self.set_error(GL_INVALID_VALUE);
+            return;
+        }
+        let m = math::ortho(l as f32, r as f32, b as f32, t as f32, n as f32, f as f32);
+        self.mult_matrix_impl(m);
+    }
+
+    /// `glViewport` (GL 1.5 section 2.11.1): negative sizes are `GL_INVALID_VALUE`; sizes
+    /// are clamped to `GL_MAX_VIEWPORT_DIMS`.
+    pub(crate) fn viewport_impl(&mut self, x: i32, y: i32, w: i32, h: i32) {
+        if self.inside_begin_end() {
+            return;
+        }
+        if w < 0 || h < 0 {
+            self.set_error(GL_INVALID_VALUE);
+            return;
+        }
+        let max = MAX_VIEWPORT_DIM as i32;
+        self.state.viewport = [x, y, w.min(max), h.min(max)];
+    }
+
+    /// `glDepthRange`: both values clamped to [0, 1] (NaN becomes 0).
+    pub(crate) fn depth_range_impl(&mut self, n: f64, f: f64) {
+        if self.inside_begin_end() {
+            return;
+        }
+        let c = |v: f64| if v >= 0.0 { v.min(1.0) } else { 0.0 };
+        self.state.depth_range = [c(n), c(f)];
+    }
+
+    /// `glClipPlane` (GL 1.5 section 2.12): the plane is transformed to eye coordinates by
+    /// the inverse of the current modelview matrix.
+    pub(crate) fn clip_plane_impl(&mut self, plane: GLenum, eq: [f64; 4]) {
+        if self.inside_begin_end() {
+            return;
+        }
+        let Some(i) = clip_plane_index(plane) else {
+            self.set_error(GL_INVALID_ENUM);
+            return;
+        };
+        let inv = math::invert(self.state.modelview()).unwrap_or(math::IDENTITY);
+        let e = eq.map(|v| v as f32);
+        // Row vector times inverse: e' = e M^-1.
+        let mut out = [0.0f64; 4];
+        for (col, o) in out.iter_mut().enumerate() {
+            *o = (e[0] * inv[col * 4] + e[1] * inv[col * 4 + 1] + e[2] * inv[col * 4 + 2] + e[3] * inv[col * 4 + 3])
+                as f64;
+        }
+        self.state.clip_planes[i] = out;
+        self.invalidate();
+    }
+}
+
+/// The index of `GL_CLIP_PLANEi`.
+pub(crate) fn clip_plane_index(plane: GLenum) -> Option<usize> {
+    let i = plane.wrapping_sub(GL_CLIP_PLANE0) as usize;
+    (i < MAX_CLIP_PLANES).then_some(i)
+}

@@ -1,0 +1,228 @@
+//! Clipping (GL 1.5 section 2.12): primitives against the six planes of the view
+//! volume `-w <= x, y, z <= w` and the enabled user planes (eye space), in homogeneous
+//! clip coordinates, so that geometry crossing the eye plane (w <= 0) is handled.
+//!
+//! New vertices are interpolated from the vertex outside the plane toward the one inside,
+//! so the two triangles sharing an edge get bit-identical new vertices (watertight).
+//! Edges that lie on a view-volume plane are not boundary edges (not drawn in `GL_LINE`
+//! mode), edges on a user plane are, as Mesa does.
+
+use super::vertex::Vertex;
+
+/// The planes a primitive is clipped against.
+#[derive(Clone, Debug, Default)]
+pub struct ClipPlanes {
+    /// Enabled user planes, eye coordinates (a, b, c, d): inside where `a x + b y + c z + d w >= 0`.
+    pub user: Vec<[f32; 4]>,
+}
+
+/// Number of view-volume planes.
+const VIEW_PLANES: usize = 6;
+
+#[inline]
+fn view_distance(v: &Vertex, plane: usize) -> f32 {
+    let c = v.clip;
+    match plane {
+        0 => c[3] + c[0],
+        1 => c[3] - c[0],
+        2 => c[3] + c[1],
+        3 => c[3] - c[1],
+        4 => c[3] + c[2],
+        _ => c[3] - c[2],
+    }
+}
+
+impl ClipPlanes {
+    /// Signed distance of `v` to plane `p` (view planes first, then user planes); >= 0 inside.
+    #[inline]
+    fn distance(&self, v: &Vertex, p: usize) -> f32 {
+        if p < VIEW_PLANES {
+            view_distance(v, p)
+        } else {
+            let u = &self.user[p - VIEW_PLANES];
+            u[0] * v.eye[0] + u[1] * v.eye[1] + u[2] * v.eye[2] + u[3] * v.eye[3]
+        }
+    }
+
+    fn count(&self) -> usize {
+        VIEW_PLANES + self.user.len()
+    }
+
+    /// Bit mask of the planes `v` is outside of (NaN coordinates count as outside all).
+    pub fn outcode(&self, v: &Vertex) -> u32 {
+        let mut code = 0;
+        for p in 0..self.count() {
+            let d = self.distance(v, p);
+            if d.is_nan() || d < 0.0 {
+                code |= 1 << p;
+            }
+        }
+        code
+    }
+}
+
+/// `a + t (b - a)` for every attribute.
+fn lerp(a: &Vertex, b: &Vertex, t: f32) -> Vertex {
+    let l = |x: f32, y: f32| x + t * (y - x);
+    let mut r = *a;
+    for i in 0..4 {
+        r.clip[i] = l(a.clip[i], b.clip[i]);
+        r.eye[i] = l(a.eye[i], b.eye[i]);
+        r.color[0][i] = l(a.color[0][i], b.color[0][i]);
+        r.color[1][i] = l(a.color[1][i], b.color[1][i]);
+    }
+    for i in 0..3 {
+        r.normal[i] = l(a.normal[i], b.normal[i]);
+        r.spec[0][i] = l(a.spec[0][i], b.spec[0][i]);
+        r.spec[1][i] = l(a.spec[1][i], b.spec[1][i]);
+    }
+    r
+}
+
+/// The point where the segment `out`–`inn` meets plane `p`, interpolated from `out`.
+fn intersect(planes: &ClipPlanes, p: usize, out: &Vertex, inn: &Vertex) -> Vertex {
+    let d_out = planes.distance(out, p);
+    let d_in = planes.distance(inn, p);
+    let t = d_out / (d_out - d_in);
+    lerp(out, inn, t)
+}
+
+/// Clips a convex polygon (with per-edge boundary flags; edge i joins vertex i and i+1)
+/// against `planes`. `mask` is the union of the vertices' outcodes. The result may be
+/// empty.
+pub fn clip_polygon(
+    planes: &ClipPlanes,
+    mask: u32,
+    poly: &mut Vec<Vertex>,
+    edges: &mut Vec<bool>,
+) {
+    let mut out = Vec::with_capacity(poly.len() + 4);
+    let mut out_edges = Vec::with_capacity(poly.len() + 4);
+    for p in 0..planes.count() {
+        if mask & (1 << p) == 0 {
+            continue;
+        }
+        out.clear();
+        out_edges.clear();
+        let n = poly.len();
+        for i in 0..n {
+            let a = &poly[i];
+            let b = &poly[(i + 1) % n];
+            let da = planes.distance(a, p);
+            let db = planes.distance(b, p);
+            let a_in = da >= 0.0;
+            let b_in = db >= 0.0;
+            if a_in {
+                out.push(*a);
+                out_edges.push(edges[i]);
+            }
+            if a_in != b_in {
+                let v = if a_in { intersect(planes, p, b, a) } else { intersect(planes, p, a, b) };
+                out.push(v);
+                // Entering the inside: the edge from v continues the original edge.
+                // Leaving: the edge from v runs along the plane.
+                out_edges.push(if a_in { p >= VIEW_PLANES } else { edges[i] });
+            }
+        }
+        std::mem::swap(poly, &mut out);
+        std::mem::swap(edges, &mut out_edges);
+        if poly.len() < 3 {
+            poly.clear();
+            edges.clear();
+            return;
+        }
+    }
+}
+
+/// Clips the segment `a`–`b`; `None` when nothing is left.
+pub fn clip_line(planes: &ClipPlanes, mask: u32, a: &Vertex, b: &Vertex) -> Option<(Vertex, Vertex)> {
+    let (mut a, mut b) = (*a, *b);
+    for p in 0..planes.count() {
+        if mask & (1 << p) == 0 {
+            continue;
+        }
+        let da = planes.distance(&a, p);
+        let db = planes.distance(&b, p);
+        match (da >= 0.0, db >= 0.0) {
+            (true, true) => {}
+            (false, false) => return None,
+            (true, false) => b = intersect(planes, p, &b, &a),
+            (false, true) => a = intersect(planes, p, &a, &b),
+        }
+    }
+    Some((a, b))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn v(x: f32, y: f32, z: f32, w: f32) -> Vertex {
+        Vertex { clip: [x, y, z, w], ..Vertex::default() }
+    }
+
+    #[test]
+    fn triangle_crossing_the_right_plane_becomes_a_quad_on_it() {
+        let planes = ClipPlanes::default();
+        let mut poly = vec![v(0.0, 0.0, 0.0, 1.0), v(3.0, 0.0, 0.0, 1.0), v(0.0, 1.0, 0.0, 1.0)];
+        let mask = poly.iter().fold(0, |m, x| m | planes.outcode(x));
+        assert_eq!(mask, 1 << 1);
+        let mut edges = vec![true; 3];
+        clip_polygon(&planes, mask, &mut poly, &mut edges);
+        assert_eq!(poly.len(), 4);
+        assert!(poly.iter().all(|p| p.clip[0] <= 1.0 + 1e-6));
+        // The edge along x = w is not a boundary edge.
+        assert_eq!(edges.iter().filter(|e| !**e).count(), 1);
+    }
+
+    #[test]
+    fn triangle_behind_the_eye_is_removed_and_crossing_one_is_cut() {
+        let planes = ClipPlanes::default();
+        let mut poly = vec![v(0.0, 0.0, 2.0, -1.0), v(1.0, 0.0, 2.0, -1.0), v(0.0, 1.0, 2.0, -1.0)];
+        let mut edges = vec![true; 3];
+        let mask = poly.iter().fold(0, |m, x| m | planes.outcode(x));
+        clip_polygon(&planes, mask, &mut poly, &mut edges);
+        assert!(poly.is_empty());
+        let mut poly = vec![v(0.0, 0.0, 0.0, 1.0), v(0.5, 0.0, 0.0, 1.0), v(0.0, 0.0, 3.0, -2.0)];
+        let mut edges = vec![true; 3];
+        let mask = poly.iter().fold(0, |m, x| m | planes.outcode(x));
+        clip_polygon(&planes, mask, &mut poly, &mut edges);
+        assert!(poly.len() >= 3);
+        assert!(poly.iter().all(|p| p.clip[3] > 0.0 && p.clip[2] <= p.clip[3] + 1e-6));
+    }
+
+    #[test]
+    fn shared_edge_gets_identical_new_vertices_from_both_sides() {
+        let planes = ClipPlanes::default();
+        let a = v(-0.5, -0.5, 0.0, 1.0);
+        let b = v(2.0, 0.7, 0.0, 1.0);
+        let c = v(0.0, 0.9, 0.0, 1.0);
+        let d = v(0.3, -0.9, 0.0, 1.0);
+        let mut t1 = vec![a, b, c];
+        let mut t2 = vec![b, a, d];
+        for t in [&mut t1, &mut t2] {
+            let mask = t.iter().fold(0, |m, x| m | planes.outcode(x));
+            let mut e = vec![true; 3];
+            clip_polygon(&planes, mask, t, &mut e);
+        }
+        let on_plane = |t: &Vec<Vertex>| {
+            t.iter().filter(|p| (p.clip[0] - 1.0).abs() < 1e-6 && p.clip[1] > 0.0).map(|p| p.clip).collect::<Vec<_>>()
+        };
+        let s1 = on_plane(&t1);
+        let s2 = on_plane(&t2);
+        assert!(s1.iter().any(|p| s2.contains(p)), "{s1:?} {s2:?}");
+    }
+
+    #[test]
+    fn user_plane_clips_lines() {
+        let planes = ClipPlanes { user: vec![[1.0, 0.0, 0.0, 0.0]] };
+        let mut a = v(-0.5, 0.0, 0.0, 1.0);
+        a.eye = [-0.5, 0.0, 0.0, 1.0];
+        let mut b = v(0.5, 0.0, 0.0, 1.0);
+        b.eye = [0.5, 0.0, 0.0, 1.0];
+        let mask = planes.outcode(&a) | planes.outcode(&b);
+        let (a2, b2) = clip_line(&planes, mask, &a, &b).unwrap();
+        assert_eq!(a2.eye[0], 0.0);
+        assert_eq!(b2.eye[0], 0.5);
+    }
+}

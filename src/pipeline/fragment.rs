@@ -1,0 +1,237 @@
+//! Per-fragment operations (GL 1.5 chapter 4.1): scissor (by restricting the raster
+//! rectangle), depth test, blending, colour and depth write masks.
+//!
+//! The choices are monomorphized: [`DepthTest`] and [`Blend`] implementations are
+//! zero-sized types picked once per draw, so the per-pixel loop does not branch on GL
+//! state. Blending works on 8-bit values as llvmpipe does for RGBA8 targets
+//! (`x * y / 255` rounded), which GL 1.5 section 4.1.7 permits ("blending computations
+//! are treated as if carried out in floating point"; the result is rounded to 8 bits).
+
+use crate::framebuffer::DEPTH_MAX;
+use crate::gl::*;
+
+/// A depth comparison (GL 1.5 section 4.1.5, Table 4.2): passes when `incoming OP stored`.
+pub trait DepthTest: Copy {
+    /// Whether the test is on at all (when off, depth is neither tested nor written).
+    const ENABLED: bool;
+    /// The comparison.
+    fn pass(incoming: u32, stored: u32) -> bool;
+}
+
+macro_rules! depth_tests {
+    ($($name:ident => |$a:ident, $b:ident| $e:expr;)*) => {$(
+        #[doc = concat!("`", stringify!($name), "`")]
+        #[derive(Clone, Copy, Debug)]
+        pub struct $name;
+        impl DepthTest for $name {
+            const ENABLED: bool = true;
+            #[inline(always)]
+            fn pass($a: u32, $b: u32) -> bool { $e }
+        }
+    )*};
+}
+
+depth_tests! {
+    Never => |_a, _b| false;
+    Less => |a, b| a < b;
+    Equal => |a, b| a == b;
+    Lequal => |a, b| a <= b;
+    Greater => |a, b| a > b;
+    NotEqual => |a, b| a != b;
+    Gequal => |a, b| a >= b;
+    Always => |_a, _b| true;
+}
+
+/// Depth test disabled (GL 1.5 section 4.1.5: no test, no depth write).
+#[derive(Clone, Copy, Debug)]
+pub struct NoDepth;
+impl DepthTest for NoDepth {
+    const ENABLED: bool = false;
+    #[inline(always)]
+    fn pass(_: u32, _: u32) -> bool {
+        true
+    }
+}
+
+/// Fragment depth in [0, 1] to the stored 24-bit value, rounded to nearest (llvmpipe;
+/// GL 1.5 section 2.11.1 leaves the conversion's rounding to the implementation).
+#[inline(always)]
+pub fn depth_to_fixed(z: f32) -> u32 {
+    let z = if z >= 0.0 { z.min(1.0) } else { 0.0 };
+    (z * DEPTH_MAX as f32).round_ties_even() as u32
+}
+
+/// Colour in [0, 1] to 8 bits, rounded to nearest (llvmpipe's float-to-unorm conversion).
+#[inline(always)]
+pub fn color_to_u8(c: f32) -> u8 {
+    let c = if c >= 0.0 { c.min(1.0) } else { 0.0 };
+    (c * 255.0).round_ties_even() as u8
+}
+
+/// `a * b / 255` rounded, exact for all 8-bit inputs.
+#[inline(always)]
+fn mul_norm(a: u32, b: u32) -> u32 {
+    let t = a * b + 128;
+    (t + (t >> 8)) >> 8
+}
+
+/// A blend factor of GL 1.1 (GL 1.5 Table 4.1), resolved per draw.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Factor {
+    /// `GL_ZERO`
+    Zero,
+    /// `GL_ONE`
+    One,
+    /// `GL_SRC_COLOR`
+    SrcColor,
+    /// `GL_ONE_MINUS_SRC_COLOR`
+    OneMinusSrcColor,
+    /// `GL_DST_COLOR`
+    DstColor,
+    /// `GL_ONE_MINUS_DST_COLOR`
+    OneMinusDstColor,
+    /// `GL_SRC_ALPHA`
+    SrcAlpha,
+    /// `GL_ONE_MINUS_SRC_ALPHA`
+    OneMinusSrcAlpha,
+    /// `GL_DST_ALPHA`
+    DstAlpha,
+    /// `GL_ONE_MINUS_DST_ALPHA`
+    OneMinusDstAlpha,
+    /// `GL_SRC_ALPHA_SATURATE`
+    SrcAlphaSaturate,
+}
+
+impl Factor {
+    /// The factor for a GL enum, if it is one valid for `src` (true) or destination.
+    pub fn from_gl(e: GLenum, src: bool) -> Option<Factor> {
+        Some(match e {
+            GL_ZERO => Factor::Zero,
+            GL_ONE => Factor::One,
+            GL_SRC_COLOR => Factor::SrcColor,
+            GL_ONE_MINUS_SRC_COLOR => Factor::OneMinusSrcColor,
+            GL_DST_COLOR => Factor::DstColor,
+            GL_ONE_MINUS_DST_COLOR => Factor::OneMinusDstColor,
+            GL_SRC_ALPHA => Factor::SrcAlpha,
+            GL_ONE_MINUS_SRC_ALPHA => Factor::OneMinusSrcAlpha,
+            GL_DST_ALPHA => Factor::DstAlpha,
+            GL_ONE_MINUS_DST_ALPHA => Factor::OneMinusDstAlpha,
+            GL_SRC_ALPHA_SATURATE if src => Factor::SrcAlphaSaturate,
+            _ => return None,
+        })
+    }
+
+    #[inline(always)]
+    fn weights(self, s: [u32; 4], d: [u32; 4]) -> [u32; 4] {
+        match self {
+            Factor::Zero => [0; 4],
+            Factor::One => [255; 4],
+            Factor::SrcColor => s,
+            Factor::OneMinusSrcColor => s.map(|v| 255 - v),
+            Factor::DstColor => d,
+            Factor::OneMinusDstColor => d.map(|v| 255 - v),
+            Factor::SrcAlpha => [s[3]; 4],
+            Factor::OneMinusSrcAlpha => [255 - s[3]; 4],
+            Factor::DstAlpha => [d[3]; 4],
+            Factor::OneMinusDstAlpha => [255 - d[3]; 4],
+            Factor::SrcAlphaSaturate => {
+                let f = s[3].min(255 - d[3]);
+                [f, f, f, 255]
+            }
+        }
+    }
+}
+
+/// Writing a fragment's colour over the stored one.
+pub trait Blend: Copy {
+    /// The colour to store for incoming `src` over stored `dst` (both RGBA8 as u32, R in the low byte).
+    fn apply(&self, src: u32, dst: u32) -> u32;
+}
+
+/// Blending disabled: the fragment replaces the stored colour.
+#[derive(Clone, Copy, Debug)]
+pub struct Replace;
+impl Blend for Replace {
+    #[inline(always)]
+    fn apply(&self, src: u32, _dst: u32) -> u32 {
+        src
+    }
+}
+
+/// `GL_BLEND` with `glBlendFunc(src, dst)`, `GL_FUNC_ADD` (GL 1.5 section 4.1.7).
+#[derive(Clone, Copy, Debug)]
+pub struct BlendFunc {
+    /// Source factor.
+    pub src: Factor,
+    /// Destination factor.
+    pub dst: Factor,
+}
+
+#[inline(always)]
+fn unpack(c: u32) -> [u32; 4] {
+    [c & 0xFF, (c >> 8) & 0xFF, (c >> 16) & 0xFF, c >> 24]
+}
+
+impl Blend for BlendFunc {
+    #[inline(always)]
+    fn apply(&self, src: u32, dst: u32) -> u32 {
+        let s = unpack(src);
+        let d = unpack(dst);
+        let fs = self.src.weights(s, d);
+        let fd = self.dst.weights(s, d);
+        let mut out = 0;
+        for i in 0..4 {
+            let v = (mul_norm(s[i], fs[i]) + mul_norm(d[i], fd[i])).min(255);
+            out |= v << (8 * i);
+        }
+        out
+    }
+}
+
+/// `glColorMask` as a mask of the bytes to write.
+pub fn color_write_mask(mask: [bool; 4]) -> u32 {
+    mask.iter().enumerate().map(|(i, &m)| if m { 0xFF << (8 * i) } else { 0 }).sum()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mul_norm_is_exactly_rounded() {
+        for a in 0..256u32 {
+            for b in 0..256u32 {
+                let exact = ((a * b) as f64 / 255.0).round() as u32;
+                assert_eq!(mul_norm(a, b), exact, "{a} {b}");
+            }
+        }
+    }
+
+    #[test]
+    fn depth_rounds_to_nearest() {
+        assert_eq!(depth_to_fixed(0.5), 0x80_0000);
+        assert_eq!(depth_to_fixed(1.0), DEPTH_MAX);
+        assert_eq!(depth_to_fixed(-0.1), 0);
+        assert_eq!(depth_to_fixed(f32::NAN), 0);
+    }
+
+    #[test]
+    fn additive_blend_saturates() {
+        let b = BlendFunc { src: Factor::One, dst: Factor::One };
+        assert_eq!(b.apply(0x0101_0101, 0x01FE_0203), 0x02FF_0304);
+        let a = BlendFunc { src: Factor::SrcAlpha, dst: Factor::OneMinusSrcAlpha };
+        // 50% of 255 over 0.
+        assert_eq!(a.apply(0x80FF_FFFF, 0) & 0xFF, 128);
+    }
+
+    #[test]
+    fn each_depth_function_compares_as_table_4_2() {
+        assert!(Less::pass(1, 2) && !Less::pass(2, 2));
+        assert!(Lequal::pass(2, 2) && !Lequal::pass(3, 2));
+        assert!(Equal::pass(2, 2) && !Equal::pass(1, 2));
+        assert!(Greater::pass(3, 2) && !Greater::pass(2, 2));
+        assert!(Gequal::pass(2, 2) && !Gequal::pass(1, 2));
+        assert!(NotEqual::pass(1, 2) && !NotEqual::pass(2, 2));
+        assert!(Always::pass(5, 0) && !Never::pass(0, 5));
+    }
+}

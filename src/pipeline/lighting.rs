@@ -1,0 +1,341 @@
+//! The lighting equation, GL 1.5 section 2.14.1 (equation 2.5), as Mesa's fixed-function
+//! vertex program evaluates it (`ffvertex_prog.c`), in single precision.
+//!
+//! Where GL leaves room, Mesa's choices are followed (each cited where it applies):
+//! - the specular term is included only when `N·L > 0` (GL 1.5 says `N·L != 0`);
+//! - the spot cutoff test is strict (`spot > cos(cutoff)`), and a spot cone also
+//!   attenuates directional lights (GL 1.5 defines it for positional lights only);
+//! - exponents are clamped to [-128, 128] as the `LIT` instruction does.
+//!
+//! State is resolved once per change into [`LightSetup`]; [`LightSetup::shade`] then runs
+//! per vertex (or per fragment for `GL_PHONG_WIN`).
+
+use crate::api::state::{LightingState, MaterialState, SpecularVector};
+
+type V3 = [f32; 3];
+
+#[inline]
+fn dot(a: V3, b: V3) -> f32 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// `v / |v|`, and the zero vector for a zero-length (or non-finite) input, so that a
+/// degenerate normal or light vector lights nothing instead of spreading NaN.
+#[inline]
+pub fn normalize(v: V3) -> V3 {
+    let len2 = dot(v, v);
+    if len2 > 0.0 && len2.is_finite() {
+        let inv = 1.0 / len2.sqrt();
+        [v[0] * inv, v[1] * inv, v[2] * inv]
+    } else if len2.is_infinite() {
+        // Scale down before normalizing a very long vector (1e30-long normals).
+        let m = v[0].abs().max(v[1].abs()).max(v[2].abs());
+        normalize([v[0] / m, v[1] / m, v[2] / m])
+    } else {
+        [0.0; 3]
+    }
+}
+
+/// `x^y` as the fixed-function `LIT`/`POW` path computes it: exponent clamped to
+/// [-128, 128], `0^0 = 1`, and never NaN for the non-negative bases lighting uses.
+#[inline]
+pub fn lit_pow(x: f32, y: f32) -> f32 {
+    let y = y.clamp(-128.0, 128.0);
+    if y == 0.0 {
+        return 1.0;
+    }
+    if x <= 0.0 {
+        return if y > 0.0 { 0.0 } else { f32::INFINITY };
+    }
+    x.powf(y)
+}
+
+/// One enabled light, with everything that does not depend on the vertex precomputed.
+#[derive(Clone, Copy, Debug)]
+struct ActiveLight {
+    /// Eye-space position (w = 1) or, for directional lights, the unit direction toward the light.
+    position: V3,
+    positional: bool,
+    /// Unit spot direction, when the cutoff is not 180.
+    spot: Option<(V3, f32, f32)>,
+    attenuation: [f32; 3],
+    /// Half vector for a directional light and a non-local viewer (constant).
+    half_inf: V3,
+    /// light.ambient * material.ambient, per face.
+    ambient: [V3; 2],
+    /// light.diffuse * material.diffuse, per face.
+    diffuse: [V3; 2],
+    /// light.specular * material.specular, per face.
+    specular: [V3; 2],
+}
+
+/// Lighting state resolved for drawing: the enabled lights and the material products.
+#[derive(Clone, Debug)]
+pub struct LightSetup {
+    lights: Vec<ActiveLight>,
+    /// emission + model ambient * material ambient, per face.
+    scene: [V3; 2],
+    /// Material diffuse alpha, per face (the lit alpha, GL 1.5 section 2.14.1).
+    alpha: [f32; 2],
+    shininess: [f32; 2],
+    local_viewer: bool,
+    reflection: bool,
+}
+
+/// The result of lighting one point: primary and secondary (separate specular) colours.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Lit {
+    /// Primary colour, clamped to [0, 1].
+    pub primary: [f32; 4],
+    /// Secondary colour (specular when `GL_SEPARATE_SPECULAR_COLOR`), clamped; zero otherwise.
+    pub secondary: [f32; 3],
+}
+
+fn mul3(a: [f32; 4], b: [f32; 4]) -> V3 {
+    [a[0] * b[0], a[1] * b[1], a[2] * b[2]]
+}
+
+impl LightSetup {
+    /// Resolves `state` with `material` (front, back) for drawing.
+    pub fn new(state: &LightingState, material: &[MaterialState; 2]) -> LightSetup {
+        let mut lights = Vec::new();
+        for l in state.lights.iter().filter(|l| l.enabled) {
+            let positional = l.position[3] != 0.0;
+            let position = if positional {
+                let w = l.position[3];
+                [l.position[0] / w, l.position[1] / w, l.position[2] / w]
+            } else {
+                normalize([l.position[0], l.position[1], l.position[2]])
+            };
+            let spot = (l.spot_cutoff != 180.0).then(|| {
+                let cos_cutoff = (l.spot_cutoff as f64 * std::f64::consts::PI / 180.0).cos() as f32;
+                (normalize(l.spot_direction), cos_cutoff, l.spot_exponent)
+            });
+            let half_inf = normalize([position[0], position[1], position[2] + 1.0]);
+            lights.push(ActiveLight {
+                position,
+                positional,
+                spot,
+                attenuation: l.attenuation,
+                half_inf,
+                ambient: [mul3(l.ambient, material[0].ambient), mul3(l.ambient, material[1].ambient)],
+                diffuse: [mul3(l.diffuse, material[0].diffuse), mul3(l.diffuse, material[1].diffuse)],
+                specular: [
+                    mul3(l.specular, material[0].specular),
+                    mul3(l.specular, material[1].specular),
+                ],
+            });
+        }
+        let scene = |m: &MaterialState| {
+            let a = mul3(state.model_ambient, m.ambient);
+            [m.emission[0] + a[0], m.emission[1] + a[1], m.emission[2] + a[2]]
+        };
+        LightSetup {
+            lights,
+            scene: [scene(&material[0]), scene(&material[1])],
+            alpha: [material[0].diffuse[3], material[1].diffuse[3]],
+            shininess: [material[0].shininess, material[1].shininess],
+            local_viewer: state.local_viewer,
+            reflection: state.specular_vector == SpecularVector::Reflection,
+        }
+    }
+
+    /// Lights the eye-space point `eye` with unit (or as given) normal `normal` for
+    /// `face` 0 (front) or 1 (back; pass the negated normal). `separate` keeps the
+    /// specular term apart (`GL_SEPARATE_SPECULAR_COLOR`).
+    pub fn shade(&self, eye: [f32; 4], normal: V3, face: usize, separate: bool) -> Lit {
+        let mut diffuse_sum = self.scene[face];
+        let mut spec_sum = [0.0f32; 3];
+        let eye3 = [eye[0], eye[1], eye[2]];
+        let view = if self.local_viewer {
+            normalize([-eye3[0], -eye3[1], -eye3[2]])
+        } else {
+            [0.0, 0.0, 1.0]
+        };
+        for l in &self.lights {
+            let (vp, mut att) = if l.positional {
+                let d = [l.position[0] - eye3[0], l.position[1] - eye3[1], l.position[2] - eye3[2]];
+                let dist = dot(d, d).sqrt();
+                let a = l.attenuation;
+                let denom = a[0] + a[1] * dist + a[2] * dist * dist;
+                (normalize(d), if denom > 0.0 { 1.0 / denom } else { 0.0 })
+            } else {
+                (l.position, 1.0)
+            };
+            if let Some((dir, cos_cutoff, exponent)) = l.spot {
+                let s = -dot(vp, dir);
+                att *= if s > cos_cutoff { lit_pow(s, exponent) } else { 0.0 };
+            }
+            let n_dot_l = dot(normal, vp);
+            let diffuse = n_dot_l.max(0.0);
+            let spec = if n_dot_l > 0.0 {
+                let s = if self.reflection {
+                    let r = [
+                        2.0 * n_dot_l * normal[0] - vp[0],
+                        2.0 * n_dot_l * normal[1] - vp[1],
+                        2.0 * n_dot_l * normal[2] - vp[2],
+                    ];
+                    dot(r, view)
+                } else {
+                    let h = if self.local_viewer || l.positional {
+                        normalize([vp[0] + view[0], vp[1] + view[1], vp[2] + view[2]])
+                    } else {
+                        l.half_inf
+                    };
+                    dot(normal, h)
+                };
+                lit_pow(s.max(0.0), self.shininess[face])
+            } else {
+                0.0
+            };
+            for c in 0..3 {
+                diffuse_sum[c] += att * (l.ambient[face][c] + diffuse * l.diffuse[face][c]);
+                spec_sum[c] += att * spec * l.specular[face][c];
+            }
+        }
+        let clamp = |v: f32| if v >= 0.0 { v.min(1.0) } else { 0.0 };
+        let alpha = clamp(self.alpha[face]);
+        if separate {
+            Lit {
+                primary: [clamp(diffuse_sum[0]), clamp(diffuse_sum[1]), clamp(diffuse_sum[2]), alpha],
+                secondary: [clamp(spec_sum[0]), clamp(spec_sum[1]), clamp(spec_sum[2])],
+            }
+        } else {
+            Lit {
+                primary: [
+                    clamp(diffuse_sum[0] + spec_sum[0]),
+                    clamp(diffuse_sum[1] + spec_sum[1]),
+                    clamp(diffuse_sum[2] + spec_sum[2]),
+                    alpha,
+                ],
+                secondary: [0.0; 3],
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::api::state::State;
+
+    /// The lighting equation term by term in f64, written independently of `shade`.
+    fn reference(
+        st: &LightingState,
+        eye: [f64; 3],
+        n: [f64; 3],
+    ) -> [f64; 3] {
+        let m = &st.material[0];
+        let d3 = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+        let nrm = |a: [f64; 3]| {
+            let l = d3(a, a).sqrt();
+            [a[0] / l, a[1] / l, a[2] / l]
+        };
+        let mut c = [0.0; 3];
+        for (i, ci) in c.iter_mut().enumerate() {
+            *ci = m.emission[i] as f64 + m.ambient[i] as f64 * st.model_ambient[i] as f64;
+        }
+        for l in st.lights.iter().filter(|l| l.enabled) {
+            let p = [l.position[0] as f64, l.position[1] as f64, l.position[2] as f64];
+            let (vp, att) = if l.position[3] != 0.0 {
+                let d = [p[0] - eye[0], p[1] - eye[1], p[2] - eye[2]];
+                let dist = d3(d, d).sqrt();
+                let a = l.attenuation.map(|v| v as f64);
+                (nrm(d), 1.0 / (a[0] + a[1] * dist + a[2] * dist * dist))
+            } else {
+                (nrm(p), 1.0)
+            };
+            let ndl = d3(n, vp);
+            let h = nrm([vp[0], vp[1], vp[2] + 1.0]);
+            let spec = if ndl > 0.0 { d3(n, h).max(0.0).powf(m.shininess as f64) } else { 0.0 };
+            for i in 0..3 {
+                c[i] += att
+                    * (l.ambient[i] as f64 * m.ambient[i] as f64
+                        + ndl.max(0.0) * l.diffuse[i] as f64 * m.diffuse[i] as f64
+                        + spec * l.specular[i] as f64 * m.specular[i] as f64);
+            }
+        }
+        c.map(|v| v.clamp(0.0, 1.0))
+    }
+
+    #[test]
+    fn matches_double_precision_equation_term_by_term() {
+        let mut st = State::new(1, 1).lighting;
+        st.lights[0].enabled = true;
+        st.lights[0].position = [1.0, 1.0, 1.0, 0.0];
+        st.lights[0].ambient = [0.1, 0.2, 0.3, 1.0];
+        st.lights[1].enabled = true;
+        st.lights[1].position = [0.0, 2.0, 1.0, 1.0];
+        st.lights[1].diffuse = [0.5, 0.4, 0.3, 1.0];
+        st.lights[1].specular = [0.2, 0.2, 0.2, 1.0];
+        st.lights[1].attenuation = [1.0, 0.1, 0.05];
+        st.material[0].specular = [0.7, 0.6, 0.5, 1.0];
+        st.material[0].shininess = 20.0;
+        st.material[0].emission = [0.05, 0.0, 0.02, 1.0];
+        let setup = LightSetup::new(&st, &st.material);
+        for (eye, n) in [
+            ([0.0, 0.0, -3.0], [0.0, 0.0, 1.0]),
+            ([0.5, -0.2, -2.0], [0.267, 0.534, 0.802]),
+            ([1.0, 1.0, -5.0], [-0.6, 0.0, 0.8]),
+        ] {
+            let lit = setup.shade(
+                [eye[0] as f32, eye[1] as f32, eye[2] as f32, 1.0],
+                [n[0] as f32, n[1] as f32, n[2] as f32],
+                0,
+                false,
+            );
+            let want = reference(&st, eye, n);
+            for c in 0..3 {
+                assert!((lit.primary[c] as f64 - want[c]).abs() < 2e-6, "{c}: {lit:?} vs {want:?}");
+            }
+            assert_eq!(lit.primary[3], 0.8);
+        }
+    }
+
+    #[test]
+    fn spot_cutoff_is_strict_and_attenuates_directional_lights() {
+        let mut st = State::new(1, 1).lighting;
+        st.lights[0].enabled = true;
+        st.lights[0].position = [0.0, 0.0, 1.0, 0.0];
+        st.lights[0].spot_direction = [0.0, 0.0, -1.0];
+        st.lights[0].spot_cutoff = 0.0;
+        st.model_ambient = [0.0; 4];
+        let setup = LightSetup::new(&st, &st.material);
+        // spot = 1 = cos(0): not strictly greater, so the light is cut off.
+        let lit = setup.shade([0.0, 0.0, -1.0, 1.0], [0.0, 0.0, 1.0], 0, false);
+        assert_eq!(lit.primary[..3], [0.0, 0.0, 0.0]);
+        st.lights[0].spot_cutoff = 10.0;
+        let setup = LightSetup::new(&st, &st.material);
+        let lit = setup.shade([0.0, 0.0, -1.0, 1.0], [0.0, 0.0, 1.0], 0, false);
+        assert!((lit.primary[0] - 0.8).abs() < 1e-6);
+    }
+
+    #[test]
+    fn degenerate_vectors_never_give_nan() {
+        assert_eq!(normalize([0.0; 3]), [0.0; 3]);
+        let n = normalize([1e30, 1e30, 0.0]);
+        assert!((n[0] - std::f32::consts::FRAC_1_SQRT_2).abs() < 1e-6);
+        assert_eq!(lit_pow(0.0, 0.0), 1.0);
+        assert_eq!(lit_pow(0.0, 5.0), 0.0);
+        assert_eq!(lit_pow(0.5, 200.0), 0.5f32.powf(128.0));
+    }
+
+    #[test]
+    fn reflection_vector_differs_from_half_vector() {
+        let mut st = State::new(1, 1).lighting;
+        st.lights[0].enabled = true;
+        st.lights[0].position = [0.0, 1.0, 1.0, 0.0];
+        st.material[0].specular = [1.0; 4];
+        st.material[0].shininess = 10.0;
+        st.model_ambient = [0.0; 4];
+        st.material[0].diffuse = [0.0, 0.0, 0.0, 1.0];
+        let half = LightSetup::new(&st, &st.material).shade([0.0, 0.0, -1.0, 1.0], [0.0, 0.0, 1.0], 0, false);
+        st.specular_vector = SpecularVector::Reflection;
+        let refl = LightSetup::new(&st, &st.material).shade([0.0, 0.0, -1.0, 1.0], [0.0, 0.0, 1.0], 0, false);
+        // N·H = cos(22.5°), R·V = cos(45°).
+        let h = (22.5f64.to_radians().cos()).powf(10.0);
+        let r = (45f64.to_radians().cos()).powf(10.0);
+        assert!((half.primary[0] as f64 - h).abs() < 1e-5, "{half:?}");
+        assert!((refl.primary[0] as f64 - r).abs() < 1e-5, "{refl:?}");
+    }
+}

@@ -1,0 +1,348 @@
+//! The device layer: minigl's software pipeline. GL state is resolved into a
+//! [`DrawState`] once per draw; [`draw`] then runs primitive assembly, clipping,
+//! triangle setup, rasterization and fragment operations on the vertices that the
+//! per-vertex stage ([`vertex`]) produced.
+//!
+//! Stages, in order, each in its own module:
+//! [`vertex`] (transform, [`lighting`]) → [`primitive`] (assembly) → [`clip`] →
+//! [`setup`] (fixed point, fill rule, planes) → [`raster`] / [`lines`] → [`fragment`].
+
+pub mod clip;
+pub mod fragment;
+pub mod lighting;
+pub mod lines;
+pub mod primitive;
+pub mod raster;
+pub mod setup;
+pub mod vertex;
+
+use clip::{clip_line, clip_polygon, ClipPlanes};
+use fragment::{Blend, BlendFunc, DepthTest};
+use lighting::LightSetup;
+use lines::{draw_line, draw_point, WinVertex};
+use primitive::assemble;
+use raster::{fill_triangle, Affine, Flat, Perspective, PhongShader, Shader, Target, WithSecondary};
+use setup::{coverage, fixed_area, snap, Plane, PlaneBasis};
+use vertex::Vertex;
+
+use crate::framebuffer::Framebuffer;
+use crate::gl::GLenum;
+
+/// How colour varies across a primitive.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Shading {
+    /// `GL_FLAT`: the provoking vertex's colour.
+    Flat,
+    /// `GL_SMOOTH`: vertex colours interpolated (Gouraud).
+    Smooth,
+    /// `GL_PHONG_WIN`: normals interpolated, lighting per fragment.
+    Phong,
+}
+
+/// How a polygon face is rasterized (`glPolygonMode`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FillMode {
+    /// `GL_FILL`.
+    Fill,
+    /// `GL_LINE`: boundary edges as lines.
+    Line,
+    /// `GL_POINT`: boundary vertices as points.
+    Point,
+}
+
+/// The depth function, or no depth test.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DepthMode {
+    /// `GL_DEPTH_TEST` disabled.
+    Off,
+    /// Enabled with this `glDepthFunc`.
+    Test(GLenum),
+}
+
+/// Every piece of GL state a draw needs, resolved once (GL API layer → pipeline).
+#[derive(Clone, Debug)]
+pub struct DrawState {
+    /// Viewport scale (x, y, z): width/2, height/2, (far-near)/2.
+    pub vp_scale: [f32; 3],
+    /// Viewport translate (x, y, z): x + width/2, y + height/2, (near+far)/2.
+    pub vp_translate: [f32; 3],
+    /// Pixels that may be written: [x0, y0, x1, y1), framebuffer ∩ scissor.
+    pub rect: [i64; 4],
+    /// User clip planes.
+    pub planes: ClipPlanes,
+    /// Cull front faces, cull back faces.
+    pub cull: [bool; 2],
+    /// `glFrontFace(GL_CCW)`.
+    pub front_ccw: bool,
+    /// Polygon mode for front and back faces.
+    pub fill: [FillMode; 2],
+    /// Polygon offset (factor, units) when enabled for fill, line, point modes.
+    pub offset: [Option<(f32, f32)>; 3],
+    /// Shading.
+    pub shading: Shading,
+    /// Choose the back colour for back faces (`GL_LIGHT_MODEL_TWO_SIDE` with lighting).
+    pub two_side: bool,
+    /// Vertices carry a separate secondary colour.
+    pub separate_specular: bool,
+    /// Perspective-correct interpolation.
+    pub perspective: bool,
+    /// Depth test.
+    pub depth: DepthMode,
+    /// `glDepthMask`.
+    pub depth_write: bool,
+    /// Blending, when enabled.
+    pub blend: Option<BlendFunc>,
+    /// `glColorMask` as a byte mask.
+    pub color_mask: u32,
+    /// `glPointSize`.
+    pub point_size: f32,
+    /// `glLineWidth`.
+    pub line_width: f32,
+    /// Lights for per-fragment lighting.
+    pub lights: Option<LightSetup>,
+}
+
+/// Smallest resolvable depth difference of the 24-bit buffer (the `r` of GL 1.5 section 3.5.5).
+const DEPTH_MRD: f32 = 1.0 / 16_777_215.0;
+
+impl DrawState {
+    fn window(&self, v: &Vertex, face: usize) -> WinVertex {
+        let inv_w = 1.0 / v.clip[3];
+        let mut pos = [0.0; 3];
+        for (i, p) in pos.iter_mut().enumerate() {
+            *p = v.clip[i] * inv_w * self.vp_scale[i] + self.vp_translate[i];
+        }
+        WinVertex { pos, inv_w, color: color_of(v, face, self.separate_specular) }
+    }
+}
+
+fn color_of(v: &Vertex, face: usize, separate: bool) -> [f32; 4] {
+    let c = v.color[face];
+    if separate {
+        let s = v.spec[face];
+        let cl = |x: f32| x.min(1.0);
+        [cl(c[0] + s[0]), cl(c[1] + s[1]), cl(c[2] + s[2]), c[3]]
+    } else {
+        c
+    }
+}
+
+/// Draws `verts` as primitive `mode` (a `glBegin` mode) into `fb`.
+pub fn draw(fb: &mut Framebuffer, ds: &DrawState, mode: GLenum, verts: &[Vertex]) {
+    use fragment::*;
+    macro_rules! with_blend {
+        ($d:ty) => {
+            match ds.blend {
+                None => Drawer::<$d, Replace>::new(fb, ds, Replace).run(mode, verts),
+                Some(b) => Drawer::<$d, BlendFunc>::new(fb, ds, b).run(mode, verts),
+            }
+        };
+    }
+    use crate::gl::*;
+    match ds.depth {
+        DepthMode::Off => with_blend!(NoDepth),
+        DepthMode::Test(GL_NEVER) => with_blend!(Never),
+        DepthMode::Test(GL_LESS) => with_blend!(Less),
+        DepthMode::Test(GL_EQUAL) => with_blend!(Equal),
+        DepthMode::Test(GL_LEQUAL) => with_blend!(Lequal),
+        DepthMode::Test(GL_GREATER) => with_blend!(Greater),
+        DepthMode::Test(GL_NOTEQUAL) => with_blend!(NotEqual),
+        DepthMode::Test(GL_GEQUAL) => with_blend!(Gequal),
+        DepthMode::Test(_) => with_blend!(Always),
+    }
+}
+
+/// One draw with its depth test and blend fixed as types.
+struct Drawer<'a, D, B> {
+    fb: &'a mut Framebuffer,
+    ds: &'a DrawState,
+    target: Target<B>,
+    _depth: std::marker::PhantomData<D>,
+}
+
+impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
+    fn new(fb: &'a mut Framebuffer, ds: &'a DrawState, blend: B) -> Self {
+        let target = Target { blend, color_mask: ds.color_mask, depth_write: ds.depth_write };
+        Drawer { fb, ds, target, _depth: std::marker::PhantomData }
+    }
+
+    fn run(&mut self, mode: GLenum, verts: &[Vertex]) {
+        let prims = assemble(mode, verts.len());
+        let planes = &self.ds.planes;
+        for &i in &prims.points {
+            if planes.outcode(&verts[i]) == 0 {
+                let w = self.ds.window(&verts[i], 0);
+                draw_point::<D, B>(self.fb, &self.target, self.ds.rect, &w, self.ds.point_size);
+            }
+        }
+        for &(a, b, pv) in &prims.lines {
+            let flat = (self.ds.shading == Shading::Flat).then(|| color_of(&verts[pv], 0, self.ds.separate_specular));
+            self.line(&verts[a], &verts[b], flat, 0.0);
+        }
+        let mut poly = Vec::with_capacity(8);
+        let mut edges = Vec::with_capacity(8);
+        for t in &prims.tris {
+            let tri = [verts[t.v[0]], verts[t.v[1]], verts[t.v[2]]];
+            let codes = tri.map(|v| planes.outcode(&v));
+            if codes[0] & codes[1] & codes[2] != 0 {
+                continue;
+            }
+            let provoking = &verts[t.provoking];
+            let mask = codes[0] | codes[1] | codes[2];
+            if mask == 0 {
+                self.triangle(&tri, t.edges, provoking);
+                continue;
+            }
+            poly.clear();
+            poly.extend_from_slice(&tri);
+            edges.clear();
+            edges.extend_from_slice(&t.edges);
+            clip_polygon(planes, mask, &mut poly, &mut edges);
+            for i in 1..poly.len().saturating_sub(1) {
+                let fan = [poly[0], poly[i], poly[i + 1]];
+                let n = poly.len();
+                let e = [i == 1 && edges[0], edges[i], i == n - 2 && edges[n - 1]];
+                self.triangle(&fan, e, provoking);
+            }
+        }
+    }
+
+    fn line(&mut self, a: &Vertex, b: &Vertex, flat: Option<[f32; 4]>, z_offset: f32) {
+        let planes = &self.ds.planes;
+        let mask = planes.outcode(a) | planes.outcode(b);
+        let (a, b) = if mask == 0 {
+            (*a, *b)
+        } else {
+            match clip_line(planes, mask, a, b) {
+                Some(ab) => ab,
+                None => return,
+            }
+        };
+        let mut wa = self.ds.window(&a, 0);
+        let mut wb = self.ds.window(&b, 0);
+        wa.pos[2] += z_offset;
+        wb.pos[2] += z_offset;
+        let persp = self.ds.perspective;
+        draw_line::<D, B>(self.fb, &self.target, self.ds.rect, &wa, &wb, self.ds.line_width, persp, flat);
+    }
+
+    /// A triangle inside every clip plane, with boundary-edge flags and the provoking vertex.
+    fn triangle(&mut self, tri: &[Vertex; 3], edges: [bool; 3], provoking: &Vertex) {
+        let ds = self.ds;
+        let win = tri.map(|v| ds.window(&v, 0));
+        let fixed = win.map(|w| (snap(w.pos[0]), snap(w.pos[1])));
+        let area = fixed_area(&fixed);
+        if area == 0 {
+            return;
+        }
+        let ccw = area > 0;
+        let front = ccw == ds.front_ccw;
+        let face = usize::from(!front);
+        if ds.cull[face] {
+            return;
+        }
+        let color_face = if ds.two_side { face } else { 0 };
+        let Some(basis) = PlaneBasis::new(win.map(|w| [w.pos[0], w.pos[1]])) else {
+            return;
+        };
+        let mut z = basis.plane(win.map(|w| w.pos[2]));
+        let fill = ds.fill[face];
+        let offset_index = match fill {
+            FillMode::Fill => 0,
+            FillMode::Line => 1,
+            FillMode::Point => 2,
+        };
+        let z_offset = match ds.offset[offset_index] {
+            Some((factor, units)) => factor * z.dx.abs().max(z.dy.abs()) + units * DEPTH_MRD,
+            None => 0.0,
+        };
+        let flat = (ds.shading == Shading::Flat).then(|| color_of(provoking, color_face, ds.separate_specular));
+        match fill {
+            FillMode::Fill => {
+                z.a0 += z_offset;
+                let Some(cov) = coverage(fixed, area, ds.rect) else {
+                    return;
+                };
+                match ds.shading {
+                    Shading::Flat => self.fill(&cov, &z, &Flat(flat.unwrap_or_default())),
+                    Shading::Phong => {
+                        let Some(lights) = ds.lights.as_ref() else { return };
+                        let inv_w = basis.plane(win.map(|w| w.inv_w));
+                        let pl = |f: &dyn Fn(&Vertex) -> f32| {
+                            basis.plane([f(&tri[0]) * win[0].inv_w, f(&tri[1]) * win[1].inv_w, f(&tri[2]) * win[2].inv_w])
+                        };
+                        let shader = PhongShader {
+                            eye: [pl(&|v| v.eye[0]), pl(&|v| v.eye[1]), pl(&|v| v.eye[2])],
+                            normal: [pl(&|v| v.normal[0]), pl(&|v| v.normal[1]), pl(&|v| v.normal[2])],
+                            inv_w,
+                            lights,
+                            face: color_face,
+                        };
+                        self.fill(&cov, &z, &shader);
+                    }
+                    Shading::Smooth => {
+                        let primary = |c: [[f32; 4]; 3]| -> [[f32; 3]; 4] {
+                            std::array::from_fn(|ch| [c[0][ch], c[1][ch], c[2][ch]])
+                        };
+                        let cols = primary(tri.map(|v| v.color[color_face]));
+                        let specs = primary(tri.map(|v| {
+                            let s = v.spec[color_face];
+                            [s[0], s[1], s[2], 0.0]
+                        }));
+                        if ds.perspective {
+                            let inv_w = basis.plane(win.map(|w| w.inv_w));
+                            let per = |c: [[f32; 3]; 4]| Perspective {
+                                color: c.map(|a| {
+                                    basis.plane([a[0] * win[0].inv_w, a[1] * win[1].inv_w, a[2] * win[2].inv_w])
+                                }),
+                                inv_w,
+                            };
+                            if ds.separate_specular {
+                                self.fill(&cov, &z, &WithSecondary { primary: per(cols), secondary: per(specs) });
+                            } else {
+                                self.fill(&cov, &z, &per(cols));
+                            }
+                        } else {
+                            let aff = |c: [[f32; 3]; 4]| Affine(c.map(|a| basis.plane(a)));
+                            if ds.separate_specular {
+                                self.fill(&cov, &z, &WithSecondary { primary: aff(cols), secondary: aff(specs) });
+                            } else {
+                                self.fill(&cov, &z, &aff(cols));
+                            }
+                        }
+                    }
+                }
+            }
+            FillMode::Line => {
+                for (i, &edge) in edges.iter().enumerate() {
+                    if !edge {
+                        continue;
+                    }
+                    let (a, b) = (&tri[i], &tri[(i + 1) % 3]);
+                    let mut wa = ds.window(a, color_face);
+                    let mut wb = ds.window(b, color_face);
+                    wa.pos[2] += z_offset;
+                    wb.pos[2] += z_offset;
+                    draw_line::<D, B>(self.fb, &self.target, ds.rect, &wa, &wb, ds.line_width, ds.perspective, flat);
+                }
+            }
+            FillMode::Point => {
+                for (i, &edge) in edges.iter().enumerate() {
+                    if !edge {
+                        continue;
+                    }
+                    let mut w = ds.window(&tri[i], color_face);
+                    w.pos[2] += z_offset;
+                    if let Some(c) = flat {
+                        w.color = c;
+                    }
+                    draw_point::<D, B>(self.fb, &self.target, ds.rect, &w, ds.point_size);
+                }
+            }
+        }
+    }
+
+    fn fill<S: Shader>(&mut self, cov: &setup::Coverage, z: &Plane, shader: &S) {
+        fill_triangle::<S, D, B>(self.fb, &self.target, cov, z, shader);
+    }
+}

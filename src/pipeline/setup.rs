@@ -1,0 +1,223 @@
+//! Triangle setup (per triangle, GL 1.5 section 3.5.1): window coordinates snapped to
+//! [`SUBPIXEL_BITS`] of fixed point, facing from the signed area, edge functions with the
+//! fill (tie) rule, the pixel bounding box, and the attribute plane equations the
+//! rasterizer evaluates per pixel. Nothing here runs per pixel.
+
+/// Subpixel precision of window coordinates (`GL_SUBPIXEL_BITS`), as llvmpipe's.
+pub const SUBPIXEL_BITS: u32 = 8;
+/// One pixel in fixed point.
+pub const FIXED_ONE: i64 = 1 << SUBPIXEL_BITS;
+/// Pixel centres lie at +0.5 (GL 1.5 section 3.5.1 samples at the centre).
+pub const PIXEL_CENTER: f32 = 0.5;
+
+/// Which pixels on an edge through their centre belong to a triangle: GL requires only
+/// that a pixel on a shared edge belong to exactly one of the two triangles (section
+/// 3.5.1). minigl keeps llvmpipe's rule for GL framebuffers, in window coordinates (y up):
+/// a pixel centre exactly on an edge is inside for left edges and for bottom edges.
+pub const TIE_RULE_BOTTOM_LEFT: bool = true;
+
+/// Largest window-coordinate magnitude handed to setup; the clipper keeps triangles
+/// inside the viewport, so this only guards fixed point against non-finite input.
+const MAX_WINDOW_COORD: f32 = (1 << 20) as f32;
+
+/// Window position to fixed point, pixel centre at 0.
+#[inline]
+pub fn snap(v: f32) -> i64 {
+    let v = (v - PIXEL_CENTER).clamp(-MAX_WINDOW_COORD, MAX_WINDOW_COORD);
+    (v * FIXED_ONE as f32).round_ties_even() as i64
+}
+
+/// One edge function `E(x, y) = a x + b y + c` over fixed-point pixel centres, with the
+/// tie rule folded into `c`: a pixel is inside when `E >= 0` for all three edges.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Edge {
+    /// Increment per pixel step in x.
+    pub step_x: i64,
+    /// Increment per pixel step in y.
+    pub step_y: i64,
+    /// Value at pixel (0, 0).
+    pub c: i64,
+}
+
+impl Edge {
+    /// The edge from `a` to `b` of a counter-clockwise triangle (fixed point): interior on the left.
+    fn new(a: (i64, i64), b: (i64, i64)) -> Edge {
+        let dx = b.0 - a.0;
+        let dy = b.1 - a.1;
+        // E(p) = dx (p.y - a.y) - dy (p.x - a.x), in units of FIXED_ONE^2.
+        let included = if TIE_RULE_BOTTOM_LEFT {
+            dy < 0 || (dy == 0 && dx > 0)
+        } else {
+            dy < 0 || (dy == 0 && dx < 0)
+        };
+        let c = dy * a.0 - dx * a.1 - i64::from(!included);
+        Edge { step_x: -dy * FIXED_ONE, step_y: dx * FIXED_ONE, c }
+    }
+
+    /// The value at pixel `(x, y)`.
+    #[inline]
+    pub fn at(&self, x: i64, y: i64) -> i64 {
+        self.c + self.step_x * x + self.step_y * y
+    }
+}
+
+/// An attribute plane `a(x, y) = a0 + dx x + dy y` over pixel indices (centres included).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Plane {
+    /// Value at pixel (0, 0).
+    pub a0: f32,
+    /// Gradient in x.
+    pub dx: f32,
+    /// Gradient in y.
+    pub dy: f32,
+}
+
+impl Plane {
+    /// The value at pixel `(x, y)`.
+    #[inline(always)]
+    pub fn at(&self, x: f32, y: f32) -> f32 {
+        self.a0 + self.dx * x + self.dy * y
+    }
+    /// A constant.
+    pub fn constant(v: f32) -> Plane {
+        Plane { a0: v, dx: 0.0, dy: 0.0 }
+    }
+}
+
+/// The float geometry shared by every plane of one triangle.
+#[derive(Clone, Copy, Debug)]
+pub struct PlaneBasis {
+    /// Vertex 0 relative to the pixel-centre grid.
+    x0: f32,
+    y0: f32,
+    dx01: f32,
+    dy01: f32,
+    dx20: f32,
+    dy20: f32,
+    inv_area: f32,
+}
+
+impl PlaneBasis {
+    /// From window positions (x, y) of the three vertices; `None` for zero or non-finite area.
+    pub fn new(p: [[f32; 2]; 3]) -> Option<PlaneBasis> {
+        let x0 = p[0][0] - PIXEL_CENTER;
+        let y0 = p[0][1] - PIXEL_CENTER;
+        let dx01 = p[0][0] - p[1][0];
+        let dy01 = p[0][1] - p[1][1];
+        let dx20 = p[2][0] - p[0][0];
+        let dy20 = p[2][1] - p[0][1];
+        let area = dx01 * dy20 - dx20 * dy01;
+        let inv_area = 1.0 / area;
+        (area != 0.0 && inv_area.is_finite()).then_some(PlaneBasis { x0, y0, dx01, dy01, dx20, dy20, inv_area })
+    }
+
+    /// The plane through values `a` at the three vertices.
+    #[inline]
+    pub fn plane(&self, a: [f32; 3]) -> Plane {
+        let da01 = a[0] - a[1];
+        let da20 = a[2] - a[0];
+        let dx = (da01 * self.dy20 - self.dy01 * da20) * self.inv_area;
+        let dy = (self.dx01 * da20 - da01 * self.dx20) * self.inv_area;
+        let a0 = a[0] - (dx * self.x0 + dy * self.y0);
+        Plane { a0, dx, dy }
+    }
+}
+
+/// Fixed-point triangle: the three edge functions and the pixel box to scan.
+#[derive(Clone, Copy, Debug)]
+pub struct Coverage {
+    /// Edge functions of the counter-clockwise-ordered triangle.
+    pub edges: [Edge; 3],
+    /// Inclusive pixel box, already clipped to the raster rectangle.
+    pub x0: i64,
+    /// Inclusive.
+    pub y0: i64,
+    /// Inclusive.
+    pub x1: i64,
+    /// Inclusive.
+    pub y1: i64,
+}
+
+/// The signed doubled area in fixed point (> 0: counter-clockwise in window coordinates).
+pub fn fixed_area(p: &[(i64, i64); 3]) -> i64 {
+    (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1)
+}
+
+/// Sets up coverage for fixed-point vertices `p` with area `area` (non-zero), limited to
+/// the pixel rectangle `rect` = [x0, y0, x1, y1) . `None` when no pixel can be covered.
+pub fn coverage(p: [(i64, i64); 3], area: i64, rect: [i64; 4]) -> Option<Coverage> {
+    let p = if area > 0 { p } else { [p[0], p[2], p[1]] };
+    let edges = [Edge::new(p[0], p[1]), Edge::new(p[1], p[2]), Edge::new(p[2], p[0])];
+    let min_x = p[0].0.min(p[1].0).min(p[2].0);
+    let max_x = p[0].0.max(p[1].0).max(p[2].0);
+    let min_y = p[0].1.min(p[1].1).min(p[2].1);
+    let max_y = p[0].1.max(p[1].1).max(p[2].1);
+    // Pixel centres (integers in fixed point after the +0.5 shift) within the box.
+    let ceil = |v: i64| (v + FIXED_ONE - 1).div_euclid(FIXED_ONE);
+    let floor = |v: i64| v.div_euclid(FIXED_ONE);
+    let x0 = ceil(min_x).max(rect[0]);
+    let y0 = ceil(min_y).max(rect[1]);
+    let x1 = floor(max_x).min(rect[2] - 1);
+    let y1 = floor(max_y).min(rect[3] - 1);
+    (x0 <= x1 && y0 <= y1).then_some(Coverage { edges, x0, y0, x1, y1 })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn covered(p: [(f32, f32); 3]) -> Vec<(i64, i64)> {
+        let f = p.map(|(x, y)| (snap(x), snap(y)));
+        let a = fixed_area(&f);
+        let mut out = vec![];
+        if a == 0 {
+            return out;
+        }
+        if let Some(c) = coverage(f, a, [0, 0, 16, 16]) {
+            for y in c.y0..=c.y1 {
+                for x in c.x0..=c.x1 {
+                    if c.edges.iter().all(|e| e.at(x, y) >= 0) {
+                        out.push((x, y));
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn two_triangles_of_a_square_cover_each_pixel_once() {
+        // Square 2..6 with edges through pixel centres on every side.
+        let a = covered([(2.5, 2.5), (6.5, 2.5), (6.5, 6.5)]);
+        let b = covered([(2.5, 2.5), (6.5, 6.5), (2.5, 6.5)]);
+        for p in &a {
+            assert!(!b.contains(p), "{p:?} in both");
+        }
+        let mut all = a.clone();
+        all.extend(&b);
+        all.sort();
+        // Bottom-left rule: x 2..=5, y 2..=5.
+        let want: Vec<_> = (2..6).flat_map(|y| (2..6).map(move |x| (x, y))).collect();
+        let mut want = want;
+        want.sort();
+        assert_eq!(all, want);
+    }
+
+    #[test]
+    fn winding_does_not_change_coverage() {
+        let a = covered([(1.2, 1.7), (9.3, 3.1), (4.4, 8.8)]);
+        let b = covered([(1.2, 1.7), (4.4, 8.8), (9.3, 3.1)]);
+        assert_eq!(a, b);
+        assert!(!a.is_empty());
+    }
+
+    #[test]
+    fn plane_reproduces_vertex_values() {
+        let b = PlaneBasis::new([[1.0, 1.0], [5.0, 1.0], [1.0, 9.0]]).unwrap();
+        let p = b.plane([0.0, 4.0, 8.0]);
+        assert!((p.at(0.5, 0.5) - 0.0).abs() < 1e-6);
+        assert!((p.at(4.5, 0.5) - 4.0).abs() < 1e-6);
+        assert!((p.at(0.5, 8.5) - 8.0).abs() < 1e-6);
+        assert!(PlaneBasis::new([[1.0, 1.0], [2.0, 2.0], [3.0, 3.0]]).is_none());
+    }
+}
