@@ -60,3 +60,45 @@ impl fmt::Display for ParseError {
 }
 
 impl std::error::Error for ParseError {}
+
+/// Why [`replay_minigl`](super::replay_minigl) stopped.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum ReplayError {
+    /// The stream's `@size` was refused by [`Context::new`](crate::Context::new).
+    Context(crate::ContextError),
+    /// A call used GL that minigl does not model (`glEnable(GL_TEXTURE_2D)`).
+    Unmodelled {
+        /// The stream line of the call ([`Call::line`](super::Call::line)).
+        line: usize,
+        /// What minigl reported.
+        unmodelled: crate::Unmodelled,
+    },
+}
+
+impl ReplayError {
+    /// The stream line the error is on, if it is a call's.
+    pub fn line(&self) -> Option<usize> {
+        match self {
+            ReplayError::Context(_) => None,
+            ReplayError::Unmodelled { line, .. } => Some(*line),
+        }
+    }
+}
+
+impl fmt::Display for ReplayError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ReplayError::Context(e) => write!(f, "cannot create the context: {e}"),
+            ReplayError::Unmodelled { line, unmodelled } => write!(f, "line {line}: {unmodelled}"),
+        }
+    }
+}
+
+impl std::error::Error for ReplayError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            ReplayError::Context(e) => Some(e),
+            ReplayError::Unmodelled { unmodelled, .. } => Some(unmodelled),
+        }
+    }
+}

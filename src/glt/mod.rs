@@ -10,11 +10,11 @@ mod signature;
 mod write;
 
 pub use call::{Arg, Call, QueryValue, Stream};
-pub use error::{ParseError, ParseErrorKind};
+pub use error::{ParseError, ParseErrorKind, ReplayError};
 pub use format::{format_f32, format_f64, format_query};
 pub use parse::{parse, parse_file, DEFAULT_SIZE, MAX_READ_PIXELS, MAX_SIZE};
 pub use recorder::Recorder;
-pub use replay::{replay, replay_call};
+pub use replay::{replay, replay_call, replay_minigl};
 pub use signature::{
     get_count, pname_count, signature, Count, Elem, Param, Ret, Signature, SIGNATURES, UNMODELLED,
 };

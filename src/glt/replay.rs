@@ -2,6 +2,7 @@
 //! trait method with its arguments converted to the C types, and each query
 //! prints one line with [`format_query`].
 
+use super::error::ReplayError;
 use super::format::format_query;
 use super::{Arg, Call, Elem, Param, QueryValue, Ret, Stream};
 use crate::gl::types::*;
@@ -199,4 +200,28 @@ pub fn replay<G: Gl + ?Sized>(stream: &Stream, gl: &mut G) -> Vec<String> {
         .iter()
         .filter_map(|call| replay_call(call, gl))
         .collect()
+}
+
+/// Replays `stream` on a new minigl [`Context`](crate::Context) of the
+/// stream's size; returns the context (its colour buffer is the result) and
+/// the query lines.
+///
+/// The first call that uses GL outside the modelled subset
+/// ([`Context::unmodelled`](crate::Context::unmodelled)) stops the replay with
+/// an error naming its line.
+pub fn replay_minigl(stream: &Stream) -> Result<(crate::Context, Vec<String>), ReplayError> {
+    let mut ctx = crate::Context::new(stream.width, stream.height).map_err(ReplayError::Context)?;
+    let mut lines = Vec::new();
+    for call in &stream.calls {
+        if let Some(line) = replay_call(call, &mut ctx) {
+            lines.push(line);
+        }
+        if let Some(u) = ctx.unmodelled() {
+            return Err(ReplayError::Unmodelled {
+                line: call.line,
+                unmodelled: u.clone(),
+            });
+        }
+    }
+    Ok((ctx, lines))
 }

@@ -89,7 +89,7 @@ pub(crate) fn bitfield_text(bits: u32) -> String {
         .filter(|(n, v)| n.ends_with("_BIT") && v.count_ones() == 1)
         .copied()
         .collect();
-    names.sort_by(|a, b| b.1.cmp(&a.1));
+    names.sort_by_key(|e| std::cmp::Reverse(e.1));
     names.dedup_by_key(|e| e.1);
     let mut rest = bits;
     let mut parts: Vec<String> = Vec::new();
