@@ -1,0 +1,5 @@
+//! The `minigl` command's library: the conformance corpus generator, the comparison
+//! classes, the harness that runs every case through minigl and Mesa, and the HTML report.
+
+pub mod compare;
+pub mod corpus;
