@@ -13,8 +13,9 @@ use crate::gl::{self, ENUM_NAMES};
 /// Framebuffer width and height of a stream without `@size`.
 pub const DEFAULT_SIZE: u32 = 256;
 
-/// Largest width or height `@size` accepts (Mesa's software rasterizers stop at 16384).
-pub const MAX_SIZE: u32 = 16384;
+/// Largest width or height `@size` accepts: `GL_MAX_VIEWPORT_DIMS` of minigl
+/// (and of Mesa's software rasterizers).
+pub const MAX_SIZE: u32 = crate::framebuffer::MAX_VIEWPORT_DIM;
 
 /// Largest `glReadPixels` rectangle, in pixels, a stream may read (its output
 /// array is allocated by every replayer).
