@@ -23,7 +23,8 @@ const EGL_EXTENSIONS: egl::Int = 0x3055;
 
 type GetPlatformDisplayExt =
     unsafe extern "system" fn(egl::Enum, *mut c_void, *const egl::Int) -> *mut c_void;
-type QueryDevicesExt = unsafe extern "system" fn(egl::Int, *mut *mut c_void, *mut egl::Int) -> egl::Boolean;
+type QueryDevicesExt =
+    unsafe extern "system" fn(egl::Int, *mut *mut c_void, *mut egl::Int) -> egl::Boolean;
 type QueryDeviceStringExt = unsafe extern "system" fn(*mut c_void, egl::Int) -> *const c_char;
 
 struct Lib {
@@ -46,17 +47,19 @@ fn load_lib() -> Result<Lib, MesaError> {
         what: "libEGL.so.1".into(),
         reason: e.to_string(),
     })?;
-    let get_platform_display = egl.get_proc_address("eglGetPlatformDisplayEXT").ok_or_else(|| {
-        MesaError::Unavailable {
+    let get_platform_display = egl
+        .get_proc_address("eglGetPlatformDisplayEXT")
+        .ok_or_else(|| MesaError::Unavailable {
             what: "eglGetPlatformDisplayEXT".into(),
             reason: "EGL_EXT_platform_base is missing".into(),
-        }
-    })?;
+        })?;
     // SAFETY: eglGetProcAddress returned these EGL extension functions by their names;
     // the types are their prototypes from EGL/eglext.h.
     let (get_platform_display, query_devices, query_device_string) = unsafe {
         (
-            std::mem::transmute::<extern "system" fn(), GetPlatformDisplayExt>(get_platform_display),
+            std::mem::transmute::<extern "system" fn(), GetPlatformDisplayExt>(
+                get_platform_display,
+            ),
             egl.get_proc_address("eglQueryDevicesEXT")
                 .map(|f| std::mem::transmute::<extern "system" fn(), QueryDevicesExt>(f)),
             egl.get_proc_address("eglQueryDeviceStringEXT")
@@ -133,7 +136,10 @@ fn display_of(lib: &Lib, platform: Platform) -> Result<usize, String> {
                 )
             };
             if d.is_null() {
-                Err(format!("eglGetPlatformDisplayEXT: {:?}", lib.egl.get_error()))
+                Err(format!(
+                    "eglGetPlatformDisplayEXT: {:?}",
+                    lib.egl.get_error()
+                ))
             } else {
                 Ok(d as usize)
             }
@@ -162,7 +168,10 @@ fn display_of(lib: &Lib, platform: Platform) -> Result<usize, String> {
                     }
                     CStr::from_ptr(s).to_string_lossy().into_owned()
                 };
-                if !extensions.split(' ').any(|e| e == "EGL_MESA_device_software") {
+                if !extensions
+                    .split(' ')
+                    .any(|e| e == "EGL_MESA_device_software")
+                {
                     continue;
                 }
                 // SAFETY: `device` is an EGLDeviceEXT, the native display of the device
@@ -196,7 +205,9 @@ fn acquire(want: Screen) -> Result<(usize, egl::Display), MesaError> {
     }
     // Prefer a display never initialized, then one initialized with other settings
     // but without live contexts (it is terminated and initialized again).
-    let mut order: Vec<usize> = (0..slots.len()).filter(|&i| slots[i].screen.is_none()).collect();
+    let mut order: Vec<usize> = (0..slots.len())
+        .filter(|&i| slots[i].screen.is_none())
+        .collect();
     order.extend((0..slots.len()).filter(|&i| slots[i].screen.is_some() && slots[i].live == 0));
     let mut failures = Vec::new();
     for i in order {
@@ -216,7 +227,9 @@ fn acquire(want: Screen) -> Result<(usize, egl::Display), MesaError> {
         };
         let display = to_display(raw);
         if slot.screen.take().is_some() {
-            lib.egl.terminate(display).map_err(|e| egl_error("eglTerminate", e))?;
+            lib.egl
+                .terminate(display)
+                .map_err(|e| egl_error("eglTerminate", e))?;
         }
         let initialized = {
             let _env = ScreenEnv::set(want.driver, want.threads);
@@ -239,7 +252,10 @@ fn acquire(want: Screen) -> Result<(usize, egl::Display), MesaError> {
     }
     let busy: Vec<String> = slots
         .iter()
-        .filter_map(|s| s.screen.map(|sc| format!("{} with {} ({} live)", s.platform.name(), sc, s.live)))
+        .filter_map(|s| {
+            s.screen
+                .map(|sc| format!("{} with {} ({} live)", s.platform.name(), sc, s.live))
+        })
         .collect();
     Err(MesaError::DriverUnavailable {
         backend: Backend::Egl,
@@ -295,7 +311,9 @@ pub(crate) fn create(want: Screen, width: u32, height: u32) -> Result<EglContext
 }
 
 fn attrib(lib: &Lib, display: egl::Display, config: egl::Config, name: egl::Int) -> egl::Int {
-    lib.egl.get_config_attrib(display, config, name).unwrap_or(-1)
+    lib.egl
+        .get_config_attrib(display, config, name)
+        .unwrap_or(-1)
 }
 
 fn create_on(
@@ -305,7 +323,8 @@ fn create_on(
     height: u32,
 ) -> Result<(egl::Context, egl::Surface), MesaError> {
     let e = &lib.egl;
-    e.bind_api(egl::OPENGL_API).map_err(|err| egl_error("eglBindAPI", err))?;
+    e.bind_api(egl::OPENGL_API)
+        .map_err(|err| egl_error("eglBindAPI", err))?;
     let wanted = [
         egl::RED_SIZE,
         8,
@@ -335,7 +354,12 @@ fn create_on(
     let describe = |c: egl::Config| {
         let a = |n| attrib(lib, display, c, n);
         (
-            [a(egl::RED_SIZE), a(egl::GREEN_SIZE), a(egl::BLUE_SIZE), a(egl::ALPHA_SIZE)],
+            [
+                a(egl::RED_SIZE),
+                a(egl::GREEN_SIZE),
+                a(egl::BLUE_SIZE),
+                a(egl::ALPHA_SIZE),
+            ],
             a(egl::DEPTH_SIZE),
             a(egl::STENCIL_SIZE),
             a(egl::SAMPLES).max(a(egl::SAMPLE_BUFFERS)),
@@ -413,7 +437,10 @@ fn create_on(
 impl EglContext {
     /// The GL entry point `name` (glvnd's dispatch stub; non-null even for unknown names).
     pub(crate) fn lookup(&self, name: &str) -> Option<*const c_void> {
-        self.lib.egl.get_proc_address(name).map(|f| f as *const c_void)
+        self.lib
+            .egl
+            .get_proc_address(name)
+            .map(|f| f as *const c_void)
     }
 
     /// Makes this context current on this thread.
@@ -428,8 +455,13 @@ impl EglContext {
             e.make_current(self.display, None, None, None)
                 .map_err(|err| egl_error("eglMakeCurrent(EGL_NO_CONTEXT)", err))?;
         }
-        e.make_current(self.display, Some(self.surface), Some(self.surface), Some(self.context))
-            .map_err(|err| egl_error("eglMakeCurrent", err))
+        e.make_current(
+            self.display,
+            Some(self.surface),
+            Some(self.surface),
+            Some(self.context),
+        )
+        .map_err(|err| egl_error("eglMakeCurrent", err))
     }
 
     /// Releases and destroys the context; `current` says whether this crate made it

@@ -24,7 +24,9 @@ impl ScreenEnv {
     /// `None` leaves `LP_NUM_THREADS` as the process environment has it (unset: Mesa
     /// starts one rasterizer thread per CPU).
     pub(crate) fn set(driver: Driver, threads: Option<u32>) -> ScreenEnv {
-        let lock = ENV_LOCK.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+        let lock = ENV_LOCK
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner());
         let mut saved = Vec::new();
         saved.push(("GALLIUM_DRIVER", std::env::var_os("GALLIUM_DRIVER")));
         std::env::set_var("GALLIUM_DRIVER", driver.name());

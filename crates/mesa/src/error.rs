@@ -113,14 +113,21 @@ impl fmt::Display for MesaError {
                 width,
                 height,
                 limit,
-            } => write!(f, "framebuffer size {width}x{height} is not allowed: {limit}"),
+            } => write!(
+                f,
+                "framebuffer size {width}x{height} is not allowed: {limit}"
+            ),
             MesaError::DriverUnavailable {
                 backend,
                 wanted,
                 wanted_threads,
                 detail,
             } => {
-                write!(f, "cannot create a {backend:?} context with {}", wanted.name())?;
+                write!(
+                    f,
+                    "cannot create an {backend:?} context with {}",
+                    wanted.name()
+                )?;
                 if let Some(n) = wanted_threads {
                     write!(f, " and LP_NUM_THREADS={n}")?;
                 }

@@ -217,9 +217,12 @@ pub(crate) fn verify(
     want: Driver,
     lookup: &mut dyn FnMut(&'static str) -> Option<*const c_void>,
 ) -> Result<(String, String), MesaError> {
-    let address = lookup("glGetString")
-        .filter(|p| !p.is_null())
-        .ok_or(MesaError::MissingEntryPoint { name: "glGetString" })?;
+    let address =
+        lookup("glGetString")
+            .filter(|p| !p.is_null())
+            .ok_or(MesaError::MissingEntryPoint {
+                name: "glGetString",
+            })?;
     // SAFETY: the address is the driver's glGetString, whose C prototype is GetString.
     let get_string = unsafe { std::mem::transmute::<*const c_void, GetString>(address) };
     let read = |name: GLenum| {
@@ -325,7 +328,8 @@ impl MesaContext {
                     name: "glPixelStorei",
                 })?;
             // SAFETY: the driver's glPixelStorei, whose C prototype is PixelStorei.
-            let pixel_storei = unsafe { std::mem::transmute::<*const c_void, PixelStorei>(address) };
+            let pixel_storei =
+                unsafe { std::mem::transmute::<*const c_void, PixelStorei>(address) };
             Ok((fns, pixel_storei))
         });
         let (fns, pixel_storei) = match loaded {
@@ -459,7 +463,10 @@ impl MesaContext {
         // the context is current.
         unsafe { (self.pixel_storei)(GL_PACK_ALIGNMENT, 4) };
         self.finish();
-        let (w, h) = (self.options.width as GLsizei, self.options.height as GLsizei);
+        let (w, h) = (
+            self.options.width as GLsizei,
+            self.options.height as GLsizei,
+        );
         self.read_pixels_guarded(0, 0, w, h, format, ty, out);
     }
 
@@ -523,18 +530,18 @@ impl MesaContext {
 fn bytes_per_pixel(format: GLenum, ty: GLenum) -> u128 {
     let components = match format {
         0x1900..=0x1906 | 0x1909 | 0x8D94..=0x8D97 => 1, // index, stencil, depth, R/G/B/A, luminance, *_INTEGER
-        0x190A | 0x8227 | 0x8228 | 0x84F9 => 2,            // luminance-alpha, RG, RG_INTEGER, depth-stencil
-        0x1907 | 0x80E0 | 0x8D98 => 3,                     // RGB, BGR, RGB_INTEGER
+        0x190A | 0x8227 | 0x8228 | 0x84F9 => 2, // luminance-alpha, RG, RG_INTEGER, depth-stencil
+        0x1907 | 0x80E0 | 0x8D98 => 3,          // RGB, BGR, RGB_INTEGER
         _ => 4,
     };
     match ty {
-        0x1400 | 0x1401 => components,                       // BYTE, UNSIGNED_BYTE
-        0x1402 | 0x1403 | 0x140B => 2 * components,          // SHORT, UNSIGNED_SHORT, HALF_FLOAT
-        0x1404..=0x1406 => 4 * components,                   // INT, UNSIGNED_INT, FLOAT
-        0x8032 | 0x8362 => 1,                                // 3_3_2, 2_3_3_REV
-        0x8033 | 0x8034 | 0x8363..=0x8366 => 2,              // 16-bit packed
+        0x1400 | 0x1401 => components,              // BYTE, UNSIGNED_BYTE
+        0x1402 | 0x1403 | 0x140B => 2 * components, // SHORT, UNSIGNED_SHORT, HALF_FLOAT
+        0x1404..=0x1406 => 4 * components,          // INT, UNSIGNED_INT, FLOAT
+        0x8032 | 0x8362 => 1,                       // 3_3_2, 2_3_3_REV
+        0x8033 | 0x8034 | 0x8363..=0x8366 => 2,     // 16-bit packed
         0x8035 | 0x8036 | 0x8367 | 0x8368 | 0x84FA | 0x8C3B | 0x8C3E => 4, // 32-bit packed
-        0x8DAD => 8,                                         // FLOAT_32_UNSIGNED_INT_24_8_REV
+        0x8DAD => 8,                                // FLOAT_32_UNSIGNED_INT_24_8_REV
         _ => 16,
     }
 }
@@ -597,9 +604,18 @@ mod tests {
     #[test]
     fn read_pixels_extent_covers_rows_and_alignment() {
         // 3 RGB pixels = 9 bytes, padded to 16 per row at alignment 8; last row unpadded.
-        assert_eq!(read_pixels_extent(0, 0, 3, 2, 0x1907, 0x1401, 4, 4), Some(16 + 9));
-        assert_eq!(read_pixels_extent(0, 0, 0, 5, GL_RGBA, GL_UNSIGNED_BYTE, 4, 4), Some(0));
-        assert_eq!(read_pixels_extent(0, 0, -1, 5, GL_RGBA, GL_UNSIGNED_BYTE, 4, 4), Some(0));
+        assert_eq!(
+            read_pixels_extent(0, 0, 3, 2, 0x1907, 0x1401, 4, 4),
+            Some(16 + 9)
+        );
+        assert_eq!(
+            read_pixels_extent(0, 0, 0, 5, GL_RGBA, GL_UNSIGNED_BYTE, 4, 4),
+            Some(0)
+        );
+        assert_eq!(
+            read_pixels_extent(0, 0, -1, 5, GL_RGBA, GL_UNSIGNED_BYTE, 4, 4),
+            Some(0)
+        );
         // Unknown format and type: 16 bytes a pixel.
         assert_eq!(read_pixels_extent(0, 0, 2, 1, 0, 0, 4, 4), Some(32));
     }

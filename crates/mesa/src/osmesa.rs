@@ -120,7 +120,9 @@ pub(crate) fn create(
         .map_err(|_| MesaError::OutOfMemory { bytes })?;
     buffer.resize(bytes, 0);
     let context = {
-        let _env = screen.is_none().then(|| ScreenEnv::set(want.driver, want.threads));
+        let _env = screen
+            .is_none()
+            .then(|| ScreenEnv::set(want.driver, want.threads));
         // SAFETY: OSMESA_RGBA with a 24-bit depth buffer, no stencil or accumulation
         // buffer, no shared context (NULL), as GL/osmesa.h declares the call.
         unsafe { (lib.create_context_ext)(OSMESA_RGBA, 24, 0, 0, std::ptr::null_mut()) }

@@ -40,7 +40,12 @@ fn version_and_renderer_name_a_compatibility_llvmpipe_context() {
             "{backend:?}: {}",
             gl.version()
         );
-        println!("{backend:?} on {}: {} / {}", gl.platform(), gl.renderer(), gl.version());
+        println!(
+            "{backend:?} on {}: {} / {}",
+            gl.platform(),
+            gl.renderer(),
+            gl.version()
+        );
     }
 }
 
@@ -61,8 +66,16 @@ fn a_triangle_renders_inside_and_not_outside() {
         gl.vertex2f(2.0, 14.0);
         gl.end();
         let rgba = gl.read_color();
-        assert_eq!(pixel(&rgba, w, 3, 3), [255, 128, 0, 255], "{backend:?} inside");
-        assert_eq!(pixel(&rgba, w, 13, 13), [0, 0, 0, 255], "{backend:?} beyond the hypotenuse");
+        assert_eq!(
+            pixel(&rgba, w, 3, 3),
+            [255, 128, 0, 255],
+            "{backend:?} inside"
+        );
+        assert_eq!(
+            pixel(&rgba, w, 13, 13),
+            [0, 0, 0, 255],
+            "{backend:?} beyond the hypotenuse"
+        );
         assert_eq!(pixel(&rgba, w, 0, 0), [0, 0, 0, 255], "{backend:?} corner");
         let lit = rgba.chunks_exact(4).filter(|p| p[0] == 255).count();
         // Area 72; top-left-style rules give between 66 and 78 pixels.
@@ -79,11 +92,19 @@ fn gl_errors_are_reported_as_gl_does() {
         assert_eq!(gl.get_error(), GL_NO_ERROR);
         gl.begin(GL_POINTS + 100);
         assert_eq!(gl.get_error(), GL_INVALID_ENUM, "{backend:?}");
-        assert_eq!(gl.get_error(), GL_NO_ERROR, "the flag is cleared by reading it");
+        assert_eq!(
+            gl.get_error(),
+            GL_NO_ERROR,
+            "the flag is cleared by reading it"
+        );
         gl.begin(GL_TRIANGLES);
         gl.matrix_mode(GL_MODELVIEW);
         gl.end();
-        assert_eq!(gl.get_error(), GL_INVALID_OPERATION, "glMatrixMode inside glBegin");
+        assert_eq!(
+            gl.get_error(),
+            GL_INVALID_OPERATION,
+            "glMatrixMode inside glBegin"
+        );
         gl.line_width(-1.0);
         assert_eq!(gl.get_error(), GL_INVALID_VALUE);
         gl.pop_matrix();
@@ -125,7 +146,10 @@ fn queries_fill_their_slices_and_glu_builds_libglu_matrices() {
     let expected = [f / 1.5, f, -11.0 / 9.0, -1.0, -20.0 / 9.0];
     let got = [mesa[0], mesa[5], mesa[10], mesa[11], mesa[14]];
     for (g, e) in got.iter().zip(expected) {
-        assert!((g - e).abs() < 1e-6, "gluPerspective: {got:?} vs {expected:?}");
+        assert!(
+            (g - e).abs() < 1e-6,
+            "gluPerspective: {got:?} vs {expected:?}"
+        );
     }
     gl.load_identity();
     gl.glu_look_at(0.0, 0.0, 5.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0);
@@ -134,7 +158,10 @@ fn queries_fill_their_slices_and_glu_builds_libglu_matrices() {
     gl.load_identity();
     gl.glu_ortho2d(0.0, 4.0, 0.0, 2.0);
     gl.get_doublev(GL_MODELVIEW_MATRIX, &mut mesa);
-    assert_eq!([mesa[0], mesa[5], mesa[10], mesa[12]], [0.5, 1.0, -1.0, -1.0]);
+    assert_eq!(
+        [mesa[0], mesa[5], mesa[10], mesa[12]],
+        [0.5, 1.0, -1.0, -1.0]
+    );
 }
 
 #[test]
@@ -162,7 +189,10 @@ fn short_arrays_are_padded_and_short_read_pixels_does_not_overflow() {
     assert_eq!(gl.get_error(), GL_NO_ERROR);
     gl.read_pixels(0, 0, 1, 1, GL_POINTS, GL_UNSIGNED_BYTE, &mut row);
     let e = gl.get_error();
-    assert!(e == GL_INVALID_ENUM || e == GL_INVALID_OPERATION, "bad format: {e:#x}");
+    assert!(
+        e == GL_INVALID_ENUM || e == GL_INVALID_OPERATION,
+        "bad format: {e:#x}"
+    );
     gl.read_pixels(0, 0, -1, 1, GL_RGBA, GL_UNSIGNED_BYTE, &mut row);
     assert_eq!(gl.get_error(), GL_INVALID_VALUE);
     assert!(gl.status().is_ok());
@@ -206,7 +236,12 @@ fn egl_and_osmesa_give_identical_images_of_a_lit_scene() {
 #[test]
 fn several_contexts_on_one_thread_keep_their_own_state() {
     let mut contexts: Vec<(MesaContext, [u8; 4])> = Vec::new();
-    let colours = [[255, 0, 0, 255], [0, 255, 0, 255], [0, 0, 255, 255], [255, 255, 0, 255]];
+    let colours = [
+        [255, 0, 0, 255],
+        [0, 255, 0, 255],
+        [0, 0, 255, 255],
+        [255, 255, 0, 255],
+    ];
     let backends = [Backend::Egl, Backend::OsMesa, Backend::Egl, Backend::OsMesa];
     for (backend, colour) in backends.into_iter().zip(colours) {
         let Some(gl) = context(opts(backend, Driver::Llvmpipe, 6, 6)) else {
@@ -228,7 +263,11 @@ fn several_contexts_on_one_thread_keep_their_own_state() {
     }
     for (i, (gl, c)) in contexts.iter_mut().enumerate().rev() {
         let rgba = gl.read_color();
-        assert!(rgba.chunks_exact(4).all(|p| p == *c), "context {i}: {:?}", &rgba[..4]);
+        assert!(
+            rgba.chunks_exact(4).all(|p| p == *c),
+            "context {i}: {:?}",
+            &rgba[..4]
+        );
         let mut m = [0.0f32; 16];
         gl.get_floatv(GL_MODELVIEW_MATRIX, &mut m);
         assert_eq!(m[12], i as f32, "context {i} kept its matrix");
@@ -247,7 +286,10 @@ fn several_contexts_on_one_thread_keep_their_own_state() {
 fn bad_sizes_are_errors_not_crashes() {
     for (w, h) in [(0, 4), (4, 0), (minigl_mesa::MAX_SIZE + 1, 4)] {
         let e = MesaContext::new(MesaOptions::new(Backend::Egl, Driver::Llvmpipe, w, h));
-        assert!(matches!(e, Err(MesaError::InvalidSize { .. })), "{w}x{h}: {e:?}");
+        assert!(
+            matches!(e, Err(MesaError::InvalidSize { .. })),
+            "{w}x{h}: {e:?}"
+        );
     }
 }
 
@@ -257,9 +299,7 @@ fn contexts_on_other_threads_work() {
         .map(|i| {
             std::thread::spawn(move || {
                 let backend = BACKENDS[i % 2];
-                let Some(mut gl) = context(opts(backend, Driver::Llvmpipe, 5, 5)) else {
-                    return None;
-                };
+                let mut gl = context(opts(backend, Driver::Llvmpipe, 5, 5))?;
                 let v = 0.25 * (i + 1) as f32;
                 gl.clear_color(v, v, v, 1.0);
                 gl.clear(GL_COLOR_BUFFER_BIT);
@@ -267,7 +307,10 @@ fn contexts_on_other_threads_work() {
             })
         })
         .collect();
-    let got: Vec<_> = handles.into_iter().map(|h| h.join().expect("thread")).collect();
+    let got: Vec<_> = handles
+        .into_iter()
+        .map(|h| h.join().expect("thread"))
+        .collect();
     if got.iter().all(Option::is_some) {
         assert_eq!(got, [Some(64), Some(128)]);
     }

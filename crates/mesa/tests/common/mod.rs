@@ -99,7 +99,10 @@ pub fn lit_scene<G: Gl>(gl: &mut G, w: u32, h: u32) {
 
 /// Number of distinct RGBA values in an image.
 pub fn distinct_colours(rgba: &[u8]) -> usize {
-    let mut v: Vec<[u8; 4]> = rgba.chunks_exact(4).map(|p| [p[0], p[1], p[2], p[3]]).collect();
+    let mut v: Vec<[u8; 4]> = rgba
+        .chunks_exact(4)
+        .map(|p| [p[0], p[1], p[2], p[3]])
+        .collect();
     v.sort_unstable();
     v.dedup();
     v.len()
@@ -119,4 +122,135 @@ pub fn llvmpipe_threads() -> usize {
                 .unwrap_or(false)
         })
         .count()
+}
+
+pub const RED: [u8; 4] = [255, 0, 0, 255];
+pub const GREEN: [u8; 4] = [0, 255, 0, 255];
+pub const BLACK: [u8; 4] = [0, 0, 0, 255];
+/// Size of the fill-rule framebuffer.
+pub const EDGE_SIZE: u32 = 8;
+
+/// Who draws the pixels whose centres lie on the edge shared by triangles `a` and `b`.
+#[derive(Debug, PartialEq, Eq)]
+pub enum Owner {
+    /// The first triangle, always.
+    A,
+    /// The second triangle, always.
+    B,
+    /// Both draw the pixels (the later one shows).
+    Both,
+    /// Neither draws them (a crack).
+    Neither,
+    /// Not the same for every pixel of the edge.
+    Mixed,
+}
+
+impl Owner {
+    /// True when exactly one triangle owns the edge.
+    pub fn is_one(&self) -> bool {
+        matches!(self, Owner::A | Owner::B)
+    }
+
+    /// `a` or `b` for a single owner, else the variant's name.
+    pub fn name(&self, a: &'static str, b: &'static str) -> &'static str {
+        match self {
+            Owner::A => a,
+            Owner::B => b,
+            Owner::Both => "both",
+            Owner::Neither => "neither",
+            Owner::Mixed => "mixed",
+        }
+    }
+}
+
+fn draw_triangle(gl: &mut MesaContext, tri: &[[f32; 2]; 3], colour: [u8; 4], reverse: bool) {
+    gl.color4ubv(&colour);
+    gl.begin(GL_TRIANGLES);
+    let order: [usize; 3] = if reverse { [2, 1, 0] } else { [0, 1, 2] };
+    for i in order {
+        gl.vertex2fv(&tri[i]);
+    }
+    gl.end();
+}
+
+/// Draws `a` (red) and `b` (green) in both orders and classifies the pixels selected by
+/// `on_edge` (their centres lie on the shared edge); every other pixel of the 8 × 8
+/// window must be covered by exactly one of the two.
+pub fn owner(
+    gl: &mut MesaContext,
+    a: &[[f32; 2]; 3],
+    b: &[[f32; 2]; 3],
+    reverse: bool,
+    on_edge: impl Fn(u32, u32) -> bool,
+) -> Owner {
+    for cap in [
+        GL_LIGHTING,
+        GL_DEPTH_TEST,
+        GL_CULL_FACE,
+        GL_BLEND,
+        GL_SCISSOR_TEST,
+    ] {
+        gl.disable(cap);
+    }
+    gl.polygon_mode(GL_FRONT_AND_BACK, GL_FILL);
+    let width = gl.width();
+    let mut images = Vec::new();
+    for first_a in [true, false] {
+        gl.clear_color(0.0, 0.0, 0.0, 1.0);
+        gl.clear(GL_COLOR_BUFFER_BIT);
+        window_coordinates(gl, EDGE_SIZE, EDGE_SIZE);
+        if first_a {
+            draw_triangle(gl, a, RED, reverse);
+            draw_triangle(gl, b, GREEN, reverse);
+        } else {
+            draw_triangle(gl, b, GREEN, reverse);
+            draw_triangle(gl, a, RED, reverse);
+        }
+        images.push(gl.read_color());
+    }
+    let mut owners = Vec::new();
+    for y in 0..EDGE_SIZE {
+        for x in 0..EDGE_SIZE {
+            let (p1, p2) = (
+                pixel(&images[0], width, x, y),
+                pixel(&images[1], width, x, y),
+            );
+            let o = match (p1, p2) {
+                (RED, RED) => Owner::A,
+                (GREEN, GREEN) => Owner::B,
+                (GREEN, RED) => Owner::Both,
+                (BLACK, BLACK) => Owner::Neither,
+                _ => Owner::Mixed,
+            };
+            if on_edge(x, y) {
+                owners.push(o);
+            } else {
+                assert!(
+                    o == Owner::A || o == Owner::B,
+                    "pixel ({x},{y}) off the edge: {o:?}"
+                );
+            }
+        }
+    }
+    let first = owners.remove(0);
+    if owners.iter().all(|o| *o == first) {
+        first
+    } else {
+        Owner::Mixed
+    }
+}
+
+/// Owners of the vertical edge x = 4.5 (left triangle A, right B) and of the
+/// horizontal edge y = 4.5 (lower A, upper B) in an 8 × 8 window whose pixel centres
+/// at (i + 0.5, j + 0.5) lie on those edges (column 4, row 4). Triangles are CCW, or
+/// CW with `reverse`.
+pub fn shared_edge_owners(gl: &mut MesaContext, reverse: bool) -> (Owner, Owner) {
+    let left = [[4.5, -8.0], [4.5, 16.0], [-20.0, 4.0]];
+    let right = [[4.5, -8.0], [28.0, 4.0], [4.5, 16.0]];
+    let below = [[-8.0, 4.5], [4.0, -20.0], [16.0, 4.5]];
+    let above = [[-8.0, 4.5], [16.0, 4.5], [4.0, 28.0]];
+    (
+        owner(gl, &left, &right, reverse, |x, _| x == 4),
+        owner(gl, &below, &above, reverse, |_, y| y == 4),
+    )
 }
