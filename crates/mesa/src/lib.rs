@@ -525,6 +525,24 @@ impl MesaContext {
     }
 }
 
+/// Replays a `.glt` stream on a new Mesa context of the stream's size (the width and
+/// height of `options` are replaced by the stream's `@size`); returns the context,
+/// whose [`MesaContext::read_color`] is the result, and the query lines, formatted
+/// as minigl's replayer formats them.
+pub fn replay(
+    stream: &minigl::glt::Stream,
+    options: MesaOptions,
+) -> Result<(MesaContext, Vec<String>), MesaError> {
+    let mut ctx = MesaContext::new(MesaOptions {
+        width: stream.width,
+        height: stream.height,
+        ..options
+    })?;
+    let lines = minigl::glt::replay(stream, &mut ctx);
+    ctx.status()?;
+    Ok((ctx, lines))
+}
+
 /// Bytes per pixel `glReadPixels` writes for `format`/`ty` (an upper bound for
 /// combinations it does not know).
 fn bytes_per_pixel(format: GLenum, ty: GLenum) -> u128 {

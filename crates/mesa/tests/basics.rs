@@ -133,9 +133,18 @@ fn queries_fill_their_slices_and_glu_builds_libglu_matrices() {
     let mut viewport = [0i32; 4];
     gl.get_integerv(GL_VIEWPORT, &mut viewport);
     assert_eq!(viewport, [0, 0, 8, 8]);
-    // Variable-length results larger than 16 values fit as well.
-    let mut formats = [0i32; 1];
-    gl.get_integerv(0x86A3, &mut formats); // GL_COMPRESSED_TEXTURE_FORMATS
+    // Variable-length results longer than 16 values are written in full into the
+    // buffer Mesa sees, and the slice gets its share.
+    let mut count = [0];
+    gl.get_integerv(0x86A2, &mut count); // GL_NUM_COMPRESSED_TEXTURE_FORMATS
+    let count = count[0] as usize;
+    println!("GL_NUM_COMPRESSED_TEXTURE_FORMATS = {count}");
+    let mut all = vec![0i32; count];
+    gl.get_integerv(0x86A3, &mut all); // GL_COMPRESSED_TEXTURE_FORMATS
+    assert!(all.iter().all(|&f| f != 0), "{all:?}");
+    let mut first = [0i32; 1];
+    gl.get_integerv(0x86A3, &mut first);
+    assert_eq!(first[0], all.first().copied().unwrap_or(0));
     assert_eq!(gl.get_error(), GL_NO_ERROR);
 
     gl.load_identity();

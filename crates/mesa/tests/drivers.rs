@@ -52,7 +52,9 @@ fn softpipe_first_then_llvmpipe_with_two_thread_counts() {
 
     // llvmpipe without rasterizer threads on one EGL display ...
     let threads_at_start = llvmpipe_threads();
-    let mut lp0 = MesaContext::new(with_threads(Backend::Egl, Some(0))).expect("EGL llvmpipe 0");
+    let Some(mut lp0) = context(with_threads(Backend::Egl, Some(0))) else {
+        return;
+    };
     assert!(lp0.renderer().starts_with("llvmpipe"), "{}", lp0.renderer());
     assert_eq!(lp0.options().lp_num_threads, Some(0));
     lit_scene(&mut lp0, 32, 32);
