@@ -86,4 +86,3 @@ pub fn look_at<G: Gl + ?Sized>(
 pub fn ortho2d<G: Gl + ?Sized>(gl: &mut G, left: f64, right: f64, bottom: f64, top: f64) {
     gl.ortho(left, right, bottom, top, -1.0, 1.0);
 }
-

@@ -55,7 +55,11 @@ pub struct Unmodelled {
 
 impl std::fmt::Display for Unmodelled {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{}({}) is outside the modelled subset", self.function, self.what)
+        write!(
+            f,
+            "{}({}) is outside the modelled subset",
+            self.function, self.what
+        )
     }
 }
 

@@ -134,11 +134,21 @@ macro_rules! for_each_gl_function {
 #[macro_export]
 #[doc(hidden)]
 macro_rules! gl_param_type {
-    (val $t:ty) => { $t };
-    (in [$t:ty; $n:literal]) => { &[$t; $n] };
-    (in [$t:ty]) => { &[$t] };
-    (out [$t:ty; $n:literal]) => { &mut [$t; $n] };
-    (out [$t:ty]) => { &mut [$t] };
+    (val $t:ty) => {
+        $t
+    };
+    (in [$t:ty; $n:literal]) => {
+        &[$t; $n]
+    };
+    (in [$t:ty]) => {
+        &[$t]
+    };
+    (out [$t:ty; $n:literal]) => {
+        &mut [$t; $n]
+    };
+    (out [$t:ty]) => {
+        &mut [$t]
+    };
 }
 
 macro_rules! define_gl_trait {

@@ -57,7 +57,12 @@ impl Context {
         }
     }
 
-    fn get_into<T: Copy>(&mut self, pname: GLenum, out: &mut [T], conv: impl Fn(&GetValue) -> Vec<T>) {
+    fn get_into<T: Copy>(
+        &mut self,
+        pname: GLenum,
+        out: &mut [T],
+        conv: impl Fn(&GetValue) -> Vec<T>,
+    ) {
         if let Some(v) = self.get_impl(pname) {
             Self::write_out(out, &conv(&v));
         }
@@ -69,10 +74,21 @@ impl Context {
 fn light_ints(pname: GLenum, p: &[i32]) -> Vec<f32> {
     let colour = matches!(
         pname,
-        GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_EMISSION | GL_AMBIENT_AND_DIFFUSE | GL_LIGHT_MODEL_AMBIENT
+        GL_AMBIENT
+            | GL_DIFFUSE
+            | GL_SPECULAR
+            | GL_EMISSION
+            | GL_AMBIENT_AND_DIFFUSE
+            | GL_LIGHT_MODEL_AMBIENT
     );
     p.iter()
-        .map(|&i| if colour { ((2.0 * f64::from(i) + 1.0) / 4294967295.0) as f32 } else { i as f32 })
+        .map(|&i| {
+            if colour {
+                ((2.0 * f64::from(i) + 1.0) / 4294967295.0) as f32
+            } else {
+                i as f32
+            }
+        })
         .collect()
 }
 
@@ -201,7 +217,12 @@ impl Gl for Context {
         self.color_impl([ubyte_to_float(r), ubyte_to_float(g), ubyte_to_float(b), 1.0]);
     }
     fn color4ub(&mut self, r: u8, g: u8, b: u8, a: u8) {
-        self.color_impl([ubyte_to_float(r), ubyte_to_float(g), ubyte_to_float(b), ubyte_to_float(a)]);
+        self.color_impl([
+            ubyte_to_float(r),
+            ubyte_to_float(g),
+            ubyte_to_float(b),
+            ubyte_to_float(a),
+        ]);
     }
     fn color3fv(&mut self, v: &[f32; 3]) {
         self.color3f(v[0], v[1], v[2]);
@@ -389,7 +410,16 @@ impl Gl for Context {
     fn clear_depth(&mut self, depth: f64) {
         self.clear_depth_impl(depth);
     }
-    fn read_pixels(&mut self, x: i32, y: i32, width: i32, height: i32, format: GLenum, ty: GLenum, pixels: &mut [u8]) {
+    fn read_pixels(
+        &mut self,
+        x: i32,
+        y: i32,
+        width: i32,
+        height: i32,
+        format: GLenum,
+        ty: GLenum,
+        pixels: &mut [u8],
+    ) {
         self.read_pixels_impl(x, y, width, height, format, ty, pixels);
     }
     fn flush(&mut self) {
@@ -412,16 +442,22 @@ impl Gl for Context {
         self.get_error_impl()
     }
     fn get_floatv(&mut self, pname: GLenum, params: &mut [f32]) {
-        self.get_into(pname, params, |v| v.floats().iter().map(|&f| f as f32).collect());
+        self.get_into(pname, params, |v| {
+            v.floats().iter().map(|&f| f as f32).collect()
+        });
     }
     fn get_doublev(&mut self, pname: GLenum, params: &mut [f64]) {
         self.get_into(pname, params, |v| v.floats());
     }
     fn get_integerv(&mut self, pname: GLenum, params: &mut [i32]) {
-        self.get_into(pname, params, |v| v.ints().iter().map(|&i| i as i32).collect());
+        self.get_into(pname, params, |v| {
+            v.ints().iter().map(|&i| i as i32).collect()
+        });
     }
     fn get_booleanv(&mut self, pname: GLenum, params: &mut [GLboolean]) {
-        self.get_into(pname, params, |v| v.bools().iter().map(|&b| GLboolean::from(b)).collect());
+        self.get_into(pname, params, |v| {
+            v.bools().iter().map(|&b| GLboolean::from(b)).collect()
+        });
     }
     fn get_lightfv(&mut self, light: GLenum, pname: GLenum, params: &mut [f32]) {
         if let Some(v) = self.get_light_impl(light, pname) {
@@ -453,7 +489,9 @@ impl Gl for Context {
         up_y: f64,
         up_z: f64,
     ) {
-        crate::glu::look_at(self, eye_x, eye_y, eye_z, center_x, center_y, center_z, up_x, up_y, up_z);
+        crate::glu::look_at(
+            self, eye_x, eye_y, eye_z, center_x, center_y, center_z, up_x, up_y, up_z,
+        );
     }
     fn glu_ortho2d(&mut self, left: f64, right: f64, bottom: f64, top: f64) {
         crate::glu::ortho2d(self, left, right, bottom, top);

@@ -63,7 +63,7 @@ impl Context {
                 l.spot_cutoff = p[0];
             }
             GL_CONSTANT_ATTENUATION | GL_LINEAR_ATTENUATION | GL_QUADRATIC_ATTENUATION => {
-                if !(p[0] >= 0.0) {
+                if p[0].is_nan() || p[0] < 0.0 {
                     self.set_error(GL_INVALID_VALUE);
                     return;
                 }
@@ -151,8 +151,10 @@ impl Context {
         if self.inside_begin_end() {
             return;
         }
-        let valid_mode =
-            matches!(mode, GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_EMISSION | GL_AMBIENT_AND_DIFFUSE);
+        let valid_mode = matches!(
+            mode,
+            GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_EMISSION | GL_AMBIENT_AND_DIFFUSE
+        );
         if material_faces(face).is_none() || !valid_mode {
             self.set_error(GL_INVALID_ENUM);
             return;

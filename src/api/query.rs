@@ -198,7 +198,9 @@ impl Context {
             } else {
                 GL_SINGLE_COLOR
             }),
-            GL_POLYGON_MODE => GetValue::Int(st.polygon_mode.iter().map(|&m| i64::from(m)).collect()),
+            GL_POLYGON_MODE => {
+                GetValue::Int(st.polygon_mode.iter().map(|&m| i64::from(m)).collect())
+            }
             GL_POINT_SIZE => GetValue::Float(vec![f64::from(st.point_size)]),
             GL_LINE_WIDTH => GetValue::Float(vec![f64::from(st.line_width)]),
             GL_POLYGON_OFFSET_FACTOR => GetValue::Float(vec![f64::from(st.polygon_offset[0])]),
@@ -217,7 +219,9 @@ impl Context {
             GL_PROJECTION_STACK_DEPTH => i(st.projection.len() as i64),
             GL_MAX_LIGHTS => i(MAX_LIGHTS as i64),
             GL_MAX_CLIP_PLANES => i(MAX_CLIP_PLANES as i64),
-            GL_MAX_MODELVIEW_STACK_DEPTH | GL_MAX_PROJECTION_STACK_DEPTH => i(MAX_STACK_DEPTH as i64),
+            GL_MAX_MODELVIEW_STACK_DEPTH | GL_MAX_PROJECTION_STACK_DEPTH => {
+                i(MAX_STACK_DEPTH as i64)
+            }
             GL_MAX_VIEWPORT_DIMS => GetValue::Int(vec![i64::from(MAX_VIEWPORT_DIM); 2]),
             GL_SUBPIXEL_BITS => i(i64::from(SUBPIXEL_BITS)),
             GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => i(8),
@@ -335,7 +339,9 @@ impl Context {
             self.set_error(GL_INVALID_VALUE);
             return;
         }
-        let formats = [GL_RGBA, GL_RGB, 0x1903, 0x1904, 0x1905, 0x1906, 0x1909, 0x190A, 0x80E1, 0x1902, 0x1901];
+        let formats = [
+            GL_RGBA, GL_RGB, 0x1903, 0x1904, 0x1905, 0x1906, 0x1909, 0x190A, 0x80E1, 0x1902, 0x1901,
+        ];
         let types = [
             GL_UNSIGNED_BYTE,
             GL_BYTE,
@@ -350,7 +356,10 @@ impl Context {
             return;
         }
         if format != GL_RGBA || ty != GL_UNSIGNED_BYTE {
-            self.set_unmodelled("glReadPixels", "formats other than GL_RGBA/GL_UNSIGNED_BYTE".into());
+            self.set_unmodelled(
+                "glReadPixels",
+                "formats other than GL_RGBA/GL_UNSIGNED_BYTE".into(),
+            );
             return;
         }
         let need = w as usize * h as usize * 4;
@@ -373,4 +382,3 @@ impl Context {
         }
     }
 }
-

@@ -39,7 +39,7 @@ impl Context {
 
     pub(crate) fn point_size_impl(&mut self, size: f32) {
         self.set_state(|c| {
-            if !(size > 0.0) {
+            if size.is_nan() || size <= 0.0 {
                 return Err(GL_INVALID_VALUE);
             }
             c.state.point_size = size;
@@ -49,7 +49,7 @@ impl Context {
 
     pub(crate) fn line_width_impl(&mut self, width: f32) {
         self.set_state(|c| {
-            if !(width > 0.0) {
+            if width.is_nan() || width <= 0.0 {
                 return Err(GL_INVALID_VALUE);
             }
             c.state.line_width = width;
@@ -106,7 +106,10 @@ impl Context {
             }
             match target {
                 GL_PERSPECTIVE_CORRECTION_HINT => c.state.perspective_hint = mode,
-                GL_POINT_SMOOTH_HINT | GL_LINE_SMOOTH_HINT | GL_POLYGON_SMOOTH_HINT | GL_FOG_HINT => {
+                GL_POINT_SMOOTH_HINT
+                | GL_LINE_SMOOTH_HINT
+                | GL_POLYGON_SMOOTH_HINT
+                | GL_FOG_HINT => {
                     c.state.other_hints[(target - GL_POINT_SMOOTH_HINT) as usize] = mode
                 }
                 _ => return Err(GL_INVALID_ENUM),
@@ -148,7 +151,10 @@ impl Context {
         self.set_state(|c| {
             let known = |e| Factor::from_gl(e, true).is_some();
             let constant = |e| (0x8001..=0x8004).contains(&e);
-            if (constant(src) || constant(dst)) && (known(src) || constant(src)) && (known(dst) || constant(dst)) {
+            if (constant(src) || constant(dst))
+                && (known(src) || constant(src))
+                && (known(dst) || constant(dst))
+            {
                 c.set_unmodelled("glBlendFunc", "constant colour blend factors".into());
                 return Ok(());
             }
@@ -160,7 +166,13 @@ impl Context {
         });
     }
 
-    pub(crate) fn color_mask_impl(&mut self, r: GLboolean, g: GLboolean, b: GLboolean, a: GLboolean) {
+    pub(crate) fn color_mask_impl(
+        &mut self,
+        r: GLboolean,
+        g: GLboolean,
+        b: GLboolean,
+        a: GLboolean,
+    ) {
         self.set_state(|c| {
             c.state.color_mask = [r != 0, g != 0, b != 0, a != 0];
             Ok(())
@@ -188,7 +200,8 @@ impl Context {
         if self.inside_begin_end() {
             return;
         }
-        let known = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
+        let known =
+            GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
         if mask & !known != 0 {
             self.set_error(GL_INVALID_VALUE);
             return;

@@ -64,11 +64,20 @@ impl Context {
         let [vx, vy, vw, vh] = st.viewport;
         let (n, f) = (st.depth_range[0] as f32, st.depth_range[1] as f32);
         let vp_scale = [vw as f32 / 2.0, vh as f32 / 2.0, (f - n) / 2.0];
-        let vp_translate = [vx as f32 + vw as f32 / 2.0, vy as f32 + vh as f32 / 2.0, (n + f) / 2.0];
+        let vp_translate = [
+            vx as f32 + vw as f32 / 2.0,
+            vy as f32 + vh as f32 / 2.0,
+            (n + f) / 2.0,
+        ];
         let mut rect = [0, 0, i64::from(self.fb.width), i64::from(self.fb.height)];
         if st.scissor_enabled {
             let [sx, sy, sw, sh] = st.scissor.map(i64::from);
-            rect = [rect[0].max(sx), rect[1].max(sy), rect[2].min(sx + sw), rect[3].min(sy + sh)];
+            rect = [
+                rect[0].max(sx),
+                rect[1].max(sy),
+                rect[2].min(sx + sw),
+                rect[3].min(sy + sh),
+            ];
         }
         let user = st
             .clip_planes
@@ -92,7 +101,8 @@ impl Context {
             GL_PHONG_WIN if lit => Shading::Phong,
             _ => Shading::Smooth,
         };
-        let offset = |i: usize| st.offset_enabled[i].then_some((st.polygon_offset[0], st.polygon_offset[1]));
+        let offset =
+            |i: usize| st.offset_enabled[i].then_some((st.polygon_offset[0], st.polygon_offset[1]));
         let blend = st.blend.then(|| BlendFunc {
             src: Factor::from_gl(st.blend_func[0], true).unwrap_or(Factor::One),
             dst: Factor::from_gl(st.blend_func[1], true).unwrap_or(Factor::Zero),
@@ -112,7 +122,11 @@ impl Context {
             // Mesa interpolates perspective-correctly whatever the hint (GL 1.5 section 5.6: hints
             // may be ignored); the `fast` profile honours GL_FASTEST.
             perspective: true,
-            depth: if st.depth_test { DepthMode::Test(st.depth_func) } else { DepthMode::Off },
+            depth: if st.depth_test {
+                DepthMode::Test(st.depth_func)
+            } else {
+                DepthMode::Off
+            },
             depth_write: st.depth_mask,
             blend,
             color_mask: color_write_mask(st.color_mask),

@@ -150,8 +150,10 @@ impl Context {
         // Row vector times inverse: e' = e M^-1.
         let mut out = [0.0f64; 4];
         for (col, o) in out.iter_mut().enumerate() {
-            *o = (e[0] * inv[col * 4] + e[1] * inv[col * 4 + 1] + e[2] * inv[col * 4 + 2] + e[3] * inv[col * 4 + 3])
-                as f64;
+            *o = (e[0] * inv[col * 4]
+                + e[1] * inv[col * 4 + 1]
+                + e[2] * inv[col * 4 + 2]
+                + e[3] * inv[col * 4 + 3]) as f64;
         }
         self.state.clip_planes[i] = out;
         self.invalidate();

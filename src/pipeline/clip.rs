@@ -90,12 +90,7 @@ fn intersect(planes: &ClipPlanes, p: usize, out: &Vertex, inn: &Vertex) -> Verte
 /// Clips a convex polygon (with per-edge boundary flags; edge i joins vertex i and i+1)
 /// against `planes`. `mask` is the union of the vertices' outcodes. The result may be
 /// empty.
-pub fn clip_polygon(
-    planes: &ClipPlanes,
-    mask: u32,
-    poly: &mut Vec<Vertex>,
-    edges: &mut Vec<bool>,
-) {
+pub fn clip_polygon(planes: &ClipPlanes, mask: u32, poly: &mut Vec<Vertex>, edges: &mut Vec<bool>) {
     let mut out = Vec::with_capacity(poly.len() + 4);
     let mut out_edges = Vec::with_capacity(poly.len() + 4);
     for p in 0..planes.count() {
@@ -117,7 +112,11 @@ pub fn clip_polygon(
                 out_edges.push(edges[i]);
             }
             if a_in != b_in {
-                let v = if a_in { intersect(planes, p, b, a) } else { intersect(planes, p, a, b) };
+                let v = if a_in {
+                    intersect(planes, p, b, a)
+                } else {
+                    intersect(planes, p, a, b)
+                };
                 out.push(v);
                 // Entering the inside: the edge from v continues the original edge.
                 // Leaving: the edge from v runs along the plane.
@@ -135,7 +134,12 @@ pub fn clip_polygon(
 }
 
 /// Clips the segment `a`–`b`; `None` when nothing is left.
-pub fn clip_line(planes: &ClipPlanes, mask: u32, a: &Vertex, b: &Vertex) -> Option<(Vertex, Vertex)> {
+pub fn clip_line(
+    planes: &ClipPlanes,
+    mask: u32,
+    a: &Vertex,
+    b: &Vertex,
+) -> Option<(Vertex, Vertex)> {
     let (mut a, mut b) = (*a, *b);
     for p in 0..planes.count() {
         if mask & (1 << p) == 0 {
@@ -158,13 +162,20 @@ mod tests {
     use super::*;
 
     fn v(x: f32, y: f32, z: f32, w: f32) -> Vertex {
-        Vertex { clip: [x, y, z, w], ..Vertex::default() }
+        Vertex {
+            clip: [x, y, z, w],
+            ..Vertex::default()
+        }
     }
 
     #[test]
     fn triangle_crossing_the_right_plane_becomes_a_quad_on_it() {
         let planes = ClipPlanes::default();
-        let mut poly = vec![v(0.0, 0.0, 0.0, 1.0), v(3.0, 0.0, 0.0, 1.0), v(0.0, 1.0, 0.0, 1.0)];
+        let mut poly = vec![
+            v(0.0, 0.0, 0.0, 1.0),
+            v(3.0, 0.0, 0.0, 1.0),
+            v(0.0, 1.0, 0.0, 1.0),
+        ];
         let mask = poly.iter().fold(0, |m, x| m | planes.outcode(x));
         assert_eq!(mask, 1 << 1);
         let mut edges = vec![true; 3];
@@ -178,17 +189,27 @@ mod tests {
     #[test]
     fn triangle_behind_the_eye_is_removed_and_crossing_one_is_cut() {
         let planes = ClipPlanes::default();
-        let mut poly = vec![v(0.0, 0.0, 2.0, -1.0), v(1.0, 0.0, 2.0, -1.0), v(0.0, 1.0, 2.0, -1.0)];
+        let mut poly = vec![
+            v(0.0, 0.0, 2.0, -1.0),
+            v(1.0, 0.0, 2.0, -1.0),
+            v(0.0, 1.0, 2.0, -1.0),
+        ];
         let mut edges = vec![true; 3];
         let mask = poly.iter().fold(0, |m, x| m | planes.outcode(x));
         clip_polygon(&planes, mask, &mut poly, &mut edges);
         assert!(poly.is_empty());
-        let mut poly = vec![v(0.0, 0.0, 0.0, 1.0), v(0.5, 0.0, 0.0, 1.0), v(0.0, 0.0, 3.0, -2.0)];
+        let mut poly = vec![
+            v(0.0, 0.0, 0.0, 1.0),
+            v(0.5, 0.0, 0.0, 1.0),
+            v(0.0, 0.0, 3.0, -2.0),
+        ];
         let mut edges = vec![true; 3];
         let mask = poly.iter().fold(0, |m, x| m | planes.outcode(x));
         clip_polygon(&planes, mask, &mut poly, &mut edges);
         assert!(poly.len() >= 3);
-        assert!(poly.iter().all(|p| p.clip[3] > 0.0 && p.clip[2] <= p.clip[3] + 1e-6));
+        assert!(poly
+            .iter()
+            .all(|p| p.clip[3] > 0.0 && p.clip[2] <= p.clip[3] + 1e-6));
     }
 
     #[test]
@@ -206,7 +227,10 @@ mod tests {
             clip_polygon(&planes, mask, t, &mut e);
         }
         let on_plane = |t: &Vec<Vertex>| {
-            t.iter().filter(|p| (p.clip[0] - 1.0).abs() < 1e-6 && p.clip[1] > 0.0).map(|p| p.clip).collect::<Vec<_>>()
+            t.iter()
+                .filter(|p| (p.clip[0] - 1.0).abs() < 1e-6 && p.clip[1] > 0.0)
+                .map(|p| p.clip)
+                .collect::<Vec<_>>()
         };
         let s1 = on_plane(&t1);
         let s2 = on_plane(&t2);
@@ -215,7 +239,9 @@ mod tests {
 
     #[test]
     fn user_plane_clips_lines() {
-        let planes = ClipPlanes { user: vec![[1.0, 0.0, 0.0, 0.0]] };
+        let planes = ClipPlanes {
+            user: vec![[1.0, 0.0, 0.0, 0.0]],
+        };
         let mut a = v(-0.5, 0.0, 0.0, 1.0);
         a.eye = [-0.5, 0.0, 0.0, 1.0];
         let mut b = v(0.5, 0.0, 0.0, 1.0);

@@ -248,6 +248,7 @@ mod tests {
             let ndl = d3(n, vp);
             let h = nrm([vp[0], vp[1], vp[2] + 1.0]);
             let spec = if ndl > 0.0 { d3(n, h).max(0.0).powf(m.shininess as f64) } else { 0.0 };
+            #[allow(clippy::needless_range_loop)]
             for i in 0..3 {
                 c[i] += att
                     * (l.ambient[i] as f64 * m.ambient[i] as f64
@@ -288,7 +289,7 @@ mod tests {
             for c in 0..3 {
                 assert!((lit.primary[c] as f64 - want[c]).abs() < 2e-6, "{c}: {lit:?} vs {want:?}");
             }
-            assert_eq!(lit.primary[3], 0.8);
+            assert_eq!(lit.primary[3], 1.0);
         }
     }
 

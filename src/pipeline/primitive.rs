@@ -34,8 +34,16 @@ pub struct Assembled {
 
 /// A quad p0 p1 p2 p3 (polygon order) as two triangles split along p0–p2, with `pv` provoking.
 fn quad(out: &mut Vec<Tri>, p: [usize; 4], pv: usize) {
-    out.push(Tri { v: [p[0], p[1], p[2]], provoking: pv, edges: [true, true, false] });
-    out.push(Tri { v: [p[0], p[2], p[3]], provoking: pv, edges: [false, true, true] });
+    out.push(Tri {
+        v: [p[0], p[1], p[2]],
+        provoking: pv,
+        edges: [true, true, false],
+    });
+    out.push(Tri {
+        v: [p[0], p[2], p[3]],
+        provoking: pv,
+        edges: [false, true, true],
+    });
 }
 
 /// Breaks `n` vertices of primitive `mode` into points, lines or triangles.
@@ -45,30 +53,44 @@ pub fn assemble(mode: GLenum, n: usize) -> Assembled {
     match mode {
         GL_POINTS => a.points = (0..n).collect(),
         GL_LINES => a.lines = (0..n / 2).map(|i| (2 * i, 2 * i + 1, 2 * i + 1)).collect(),
-        GL_LINE_STRIP | GL_LINE_LOOP => {
-            if n >= 2 {
-                a.lines = (0..n - 1).map(|i| (i, i + 1, i + 1)).collect();
-                if mode == GL_LINE_LOOP {
-                    a.lines.push((n - 1, 0, 0));
-                }
+        GL_LINE_STRIP | GL_LINE_LOOP if n >= 2 => {
+            a.lines = (0..n - 1).map(|i| (i, i + 1, i + 1)).collect();
+            if mode == GL_LINE_LOOP {
+                a.lines.push((n - 1, 0, 0));
             }
         }
         GL_TRIANGLES => {
             for i in 0..n / 3 {
                 let b = 3 * i;
-                a.tris.push(Tri { v: [b, b + 1, b + 2], provoking: b + 2, edges: [true; 3] });
+                a.tris.push(Tri {
+                    v: [b, b + 1, b + 2],
+                    provoking: b + 2,
+                    edges: [true; 3],
+                });
             }
         }
         GL_TRIANGLE_STRIP => {
             for i in 0..n.saturating_sub(2) {
                 // Every other triangle is reversed so all keep the strip's winding.
-                let v = if i % 2 == 0 { [i, i + 1, i + 2] } else { [i + 1, i, i + 2] };
-                a.tris.push(Tri { v, provoking: i + 2, edges: [true; 3] });
+                let v = if i % 2 == 0 {
+                    [i, i + 1, i + 2]
+                } else {
+                    [i + 1, i, i + 2]
+                };
+                a.tris.push(Tri {
+                    v,
+                    provoking: i + 2,
+                    edges: [true; 3],
+                });
             }
         }
         GL_TRIANGLE_FAN => {
             for i in 1..n.saturating_sub(1) {
-                a.tris.push(Tri { v: [0, i, i + 1], provoking: i + 1, edges: [true; 3] });
+                a.tris.push(Tri {
+                    v: [0, i, i + 1],
+                    provoking: i + 1,
+                    edges: [true; 3],
+                });
             }
         }
         GL_QUADS => {
@@ -83,15 +105,13 @@ pub fn assemble(mode: GLenum, n: usize) -> Assembled {
                 quad(&mut a.tris, [b, b + 1, b + 3, b + 2], b + 3);
             }
         }
-        GL_POLYGON => {
-            if n >= 3 {
-                for i in 1..n - 1 {
-                    a.tris.push(Tri {
-                        v: [0, i, i + 1],
-                        provoking: 0,
-                        edges: [i == 1, true, i == n - 2],
-                    });
-                }
+        GL_POLYGON if n >= 3 => {
+            for i in 1..n - 1 {
+                a.tris.push(Tri {
+                    v: [0, i, i + 1],
+                    provoking: 0,
+                    edges: [i == 1, true, i == n - 2],
+                });
             }
         }
         _ => {}
@@ -106,24 +126,46 @@ mod tests {
     #[test]
     fn provoking_vertices_follow_mesa() {
         let t = assemble(GL_TRIANGLES, 7);
-        assert_eq!(t.tris.iter().map(|t| t.provoking).collect::<Vec<_>>(), [2, 5]);
+        assert_eq!(
+            t.tris.iter().map(|t| t.provoking).collect::<Vec<_>>(),
+            [2, 5]
+        );
         let s = assemble(GL_TRIANGLE_STRIP, 5);
-        assert_eq!(s.tris.iter().map(|t| t.provoking).collect::<Vec<_>>(), [2, 3, 4]);
+        assert_eq!(
+            s.tris.iter().map(|t| t.provoking).collect::<Vec<_>>(),
+            [2, 3, 4]
+        );
         let f = assemble(GL_TRIANGLE_FAN, 5);
-        assert_eq!(f.tris.iter().map(|t| t.provoking).collect::<Vec<_>>(), [2, 3, 4]);
+        assert_eq!(
+            f.tris.iter().map(|t| t.provoking).collect::<Vec<_>>(),
+            [2, 3, 4]
+        );
         let q = assemble(GL_QUADS, 8);
-        assert_eq!(q.tris.iter().map(|t| t.provoking).collect::<Vec<_>>(), [3, 3, 7, 7]);
+        assert_eq!(
+            q.tris.iter().map(|t| t.provoking).collect::<Vec<_>>(),
+            [3, 3, 7, 7]
+        );
         let qs = assemble(GL_QUAD_STRIP, 6);
-        assert_eq!(qs.tris.iter().map(|t| t.provoking).collect::<Vec<_>>(), [3, 3, 5, 5]);
+        assert_eq!(
+            qs.tris.iter().map(|t| t.provoking).collect::<Vec<_>>(),
+            [3, 3, 5, 5]
+        );
         let p = assemble(GL_POLYGON, 5);
         assert!(p.tris.iter().all(|t| t.provoking == 0));
-        assert_eq!(assemble(GL_LINE_LOOP, 3).lines, vec![(0, 1, 1), (1, 2, 2), (2, 0, 0)]);
+        assert_eq!(
+            assemble(GL_LINE_LOOP, 3).lines,
+            vec![(0, 1, 1), (1, 2, 2), (2, 0, 0)]
+        );
     }
 
     #[test]
     fn polygon_edge_flags_mark_only_the_boundary() {
         let p = assemble(GL_POLYGON, 5);
-        let boundary: usize = p.tris.iter().map(|t| t.edges.iter().filter(|e| **e).count()).sum();
+        let boundary: usize = p
+            .tris
+            .iter()
+            .map(|t| t.edges.iter().filter(|e| **e).count())
+            .sum();
         assert_eq!(boundary, 5);
         let q = assemble(GL_QUADS, 4);
         assert_eq!(q.tris[0].v, [0, 1, 2]);
