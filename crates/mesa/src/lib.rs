@@ -42,6 +42,8 @@
 //! one was used last (a thread-local comparison, so consecutive calls on one context
 //! cost nothing extra). EGL and OSMesa share Mesa's GL dispatch, which this handles too.
 
+#![warn(missing_docs)]
+
 mod egl;
 mod env;
 mod error;

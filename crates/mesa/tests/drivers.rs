@@ -126,6 +126,24 @@ fn softpipe_first_then_llvmpipe_with_two_thread_counts() {
     lit_scene(&mut lp, 32, 32);
     assert_eq!(lp.read_color(), image_lp);
 
+    // Re-initializing displays again and again stays stable.
+    drop((again, lp, soft_os));
+    for round in 0..6 {
+        let driver = [Driver::Softpipe, Driver::Llvmpipe][round % 2];
+        let mut a = MesaContext::new(opts(Backend::Egl, driver, 16, 16)).expect("round a");
+        let mut b = MesaContext::new(MesaOptions {
+            lp_num_threads: Some(round as u32 % 3),
+            ..opts(Backend::Egl, Driver::Llvmpipe, 16, 16)
+        })
+        .expect("round b");
+        for gl in [&mut a, &mut b] {
+            gl.clear_color(1.0, 0.0, 1.0, 1.0);
+            gl.clear(GL_COLOR_BUFFER_BIT);
+            assert_eq!(&gl.read_color()[..4], &[255, 0, 255, 255]);
+        }
+        assert!(a.renderer().starts_with(driver.name()));
+    }
+
     let env_after = (
         std::env::var_os("GALLIUM_DRIVER"),
         std::env::var_os("LP_NUM_THREADS"),
