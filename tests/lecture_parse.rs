@@ -388,8 +388,11 @@ fn scene_error_inside_object_file_names_the_object_file() {
 #[test]
 fn scene_file_that_cannot_be_read() {
     let e = Scene::load("/nonexistent/x.scn").unwrap_err();
-    assert_eq!((e.line, e.col), (1, 1));
+    assert_eq!((e.line, e.col), (0, 0));
     assert_eq!(e.file, Path::new("/nonexistent/x.scn"));
+    assert!(e
+        .to_string()
+        .starts_with("/nonexistent/x.scn: cannot read scene file:"));
     assert!(
         e.message.starts_with("cannot read scene file:"),
         "{}",

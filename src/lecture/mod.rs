@@ -35,8 +35,8 @@ pub use error::SceneError;
 pub use geom::NormalMethod;
 pub use parse::{parse_des, parse_scene};
 pub use render::{
-    frustum_for, render, viewing_matrix, LightAt, Lighting, Mode, RenderError, RenderOptions,
-    UnknownName,
+    frustum_for, render, render_to_image, viewing_matrix, LightAt, Lighting, Mode, RenderError,
+    RenderOptions, UnknownName,
 };
 
 use glam::{DVec2, DVec3};

@@ -528,8 +528,8 @@ pub fn parse_scene(
 pub(super) fn load_scene(path: &Path) -> Result<Scene, SceneError> {
     let bytes = std::fs::read(path).map_err(|e| SceneError {
         file: path.to_path_buf(),
-        line: 1,
-        col: 1,
+        line: 0,
+        col: 0,
         message: format!("cannot read scene file: {e}"),
     })?;
     let text = decode(&bytes, path)?;

@@ -503,3 +503,26 @@ pub fn render<G: Gl + ?Sized>(
     gl.flush();
     Ok(())
 }
+
+/// Renders `scene` on a new minigl [`Context`](crate::Context) of
+/// `opts.width × opts.height` and returns the colour buffer, top row first.
+pub fn render_to_image(
+    scene: &Scene,
+    opts: &RenderOptions,
+) -> Result<image::RgbaImage, RenderError> {
+    validate(scene, opts)?;
+    let mut ctx = crate::Context::new(opts.width, opts.height)
+        .map_err(|e| RenderError::Context(e.to_string()))?;
+    render(scene, opts, &mut ctx)?;
+    if let Some(u) = ctx.unmodelled() {
+        return Err(RenderError::Context(u.to_string()));
+    }
+    let error = ctx.get_error();
+    if error != GL_NO_ERROR {
+        let name = enum_name(error).unwrap_or("unknown error");
+        return Err(RenderError::Context(format!(
+            "GL reported {name} while rendering the scene"
+        )));
+    }
+    Ok(ctx.to_image())
+}
