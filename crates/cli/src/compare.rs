@@ -1,11 +1,11 @@
 //! The three comparison classes of the conformance corpus, applied to a minigl image
 //! and a Mesa image of the same stream.
 //!
-//! - [`Class::Exact`]: byte-identical.
-//! - [`Class::Shaded`]: identical coverage, every pixel within [`SHADED_MAX_DELTA`] per
+//! - `EXACT` ([`Class::Exact`]): byte-identical.
+//! - `SHADED` ([`Class::Shaded`]): identical coverage, every pixel within [`SHADED_MAX_DELTA`] per
 //!   channel, at most [`SHADED_MAX_AT_LIMIT`] of the covered pixels at that limit, and a
 //!   mean per-pixel |Δ| of at most [`SHADED_MAX_MEAN`] over the covered pixels.
-//! - [`Class::Loose`] (lines and points): every pixel where the images differ has, in
+//! - `LOOSE` ([`Class::Loose`], lines and points): every pixel where the images differ has, in
 //!   the other image, a fragment of the same colour (within [`LOOSE_COLOUR_DELTA`] per
 //!   channel) no more than one pixel away, in both directions.
 //!

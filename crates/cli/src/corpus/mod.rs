@@ -5,7 +5,9 @@
 //! Each area is a module returning its [`GenCase`]s; [`generate`] collects them all.
 
 use crate::compare::Class;
+use std::collections::HashSet;
 use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
 
 mod lighting;
 mod primitives;
@@ -280,10 +282,85 @@ pub fn generate(seed: u64) -> Vec<GenCase> {
     all
 }
 
+/// The path of a generated case below the cases folder.
+fn case_path(dir: &Path, name: &str) -> PathBuf {
+    dir.join(format!("{name}.glt"))
+}
+
+/// Generated-area `.glt` files below `dir` that the generator no longer writes.
+fn stale(dir: &Path, cases: &[GenCase]) -> Vec<PathBuf> {
+    let wanted: HashSet<PathBuf> = cases.iter().map(|c| case_path(dir, &c.name)).collect();
+    let mut out = Vec::new();
+    let Ok(areas) = std::fs::read_dir(dir) else {
+        return out;
+    };
+    for area in areas.flatten() {
+        let name = area.file_name().to_string_lossy().to_string();
+        if HAND_WRITTEN_AREAS.contains(&name.as_str()) || !area.path().is_dir() {
+            continue;
+        }
+        let mut stack = vec![area.path()];
+        while let Some(d) = stack.pop() {
+            for e in std::fs::read_dir(&d).into_iter().flatten().flatten() {
+                let p = e.path();
+                if p.is_dir() {
+                    stack.push(p);
+                } else if p.extension().is_some_and(|x| x == "glt") && !wanted.contains(&p) {
+                    out.push(p);
+                }
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+/// Writes every generated case below `dir` (files whose text is unchanged are left
+/// alone) and removes generated-area streams it no longer makes. Returns
+/// (cases, files written, files removed).
+pub fn write_corpus(dir: &Path, seed: u64) -> Result<(usize, usize, usize), String> {
+    let cases = generate(seed);
+    let mut written = 0;
+    for c in &cases {
+        let path = case_path(dir, &c.name);
+        if std::fs::read_to_string(&path).is_ok_and(|t| t == c.text) {
+            continue;
+        }
+        if let Some(parent) = path.parent() {
+            std::fs::create_dir_all(parent).map_err(|e| format!("{}: {e}", parent.display()))?;
+        }
+        std::fs::write(&path, &c.text).map_err(|e| format!("{}: {e}", path.display()))?;
+        written += 1;
+    }
+    let old = stale(dir, &cases);
+    for p in &old {
+        std::fs::remove_file(p).map_err(|e| format!("{}: {e}", p.display()))?;
+    }
+    Ok((cases.len(), written, old.len()))
+}
+
+/// Differences between the generated corpus and the files below `dir`: one line per
+/// missing, changed or stale file (empty when the committed corpus is current).
+pub fn check_corpus(dir: &Path, seed: u64) -> Vec<String> {
+    let cases = generate(seed);
+    let mut problems = Vec::new();
+    for c in &cases {
+        let path = case_path(dir, &c.name);
+        match std::fs::read_to_string(&path) {
+            Ok(t) if t == c.text => {}
+            Ok(_) => problems.push(format!("{}: differs from the generator", path.display())),
+            Err(_) => problems.push(format!("{}: missing", path.display())),
+        }
+    }
+    for p in stale(dir, &cases) {
+        problems.push(format!("{}: no longer generated", p.display()));
+    }
+    problems
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::collections::HashSet;
 
     #[test]
     fn generation_is_deterministic_and_names_are_unique() {

@@ -712,9 +712,9 @@ fn blend() -> Vec<GenCase> {
         96,
     );
     b.clear(BG).pixel_ortho();
-    for k in 0..6 {
+    for (k, c) in PALETTE.iter().take(6).enumerate() {
         let x = k as f32 * 16.0;
-        b.rect(x, 0.0, x + 8.0, 96.0, 0.0, rgba(PALETTE[k]));
+        b.rect(x, 0.0, x + 8.0, 96.0, 0.0, rgba(*c));
     }
     b.l("glEnable GL_BLEND")
         .l("glBlendFunc GL_SRC_ALPHA GL_ONE_MINUS_SRC_ALPHA");
@@ -842,10 +842,10 @@ fn offset() -> Vec<GenCase> {
 /// Six triangles, three counter-clockwise (odd colours) and three clockwise.
 fn mixed_triangles(b: &mut Builder) {
     b.l("glBegin GL_TRIANGLES");
-    for k in 0..6 {
+    for (k, c) in PALETTE.iter().take(6).enumerate() {
         let x = -0.95 + (k % 3) as f32 * 0.65;
         let y = if k < 3 { -0.9 } else { 0.1 };
-        b.color3(PALETTE[k]);
+        b.color3(*c);
         let (p, q, r) = (
             [x, y, 0.0],
             [x + 0.55, y + 0.1, 0.0],
@@ -1220,9 +1220,9 @@ fn clip() -> Vec<GenCase> {
     b.l(plane_line(0, PLANES[0])).l("glEnable GL_CLIP_PLANE0");
     b.l(plane_line(1, PLANES[4])).l("glEnable GL_CLIP_PLANE1");
     b.l("glBegin GL_LINES");
-    for k in 0..8 {
+    for (k, c) in PALETTE.iter().take(8).enumerate() {
         let t = k as f32 / 8.0;
-        b.color3(PALETTE[k]);
+        b.color3(*c);
         b.v3([-0.95, -0.9 + 1.8 * t, 0.0])
             .v3([0.93, 0.85 - 1.7 * t, 0.0]);
     }

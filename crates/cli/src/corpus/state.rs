@@ -81,10 +81,10 @@ fn transform() -> Vec<GenCase> {
     );
     b.clear(BG).ortho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0);
     b.l("glTranslatef -0.6 -0.6 0");
-    for k in 0..4 {
+    for (k, c) in PALETTE.iter().take(4).enumerate() {
         b.l("glPushMatrix");
         b.l("glScalef 0.5 0.12 1");
-        b.rect(0.0, -1.0, 1.0, 1.0, 0.0, rgba(PALETTE[k]));
+        b.rect(0.0, -1.0, 1.0, 1.0, 0.0, rgba(*c));
         b.l("glPopMatrix");
         b.l("glTranslatef 0.5 0 0");
         b.l(format!("glRotatef {} 0 0 1", 25 + 10 * k));
@@ -606,6 +606,16 @@ const GETTERS: [&str; 4] = [
     "glGetDoublev",
 ];
 
+/// [`STATE_PNAMES`] for `getter`; the matrices are read as integers in their own case
+/// (`queries/integer-matrices`), so that case alone shows how integer matrices convert.
+fn state_pnames(getter: &str) -> Vec<&'static str> {
+    STATE_PNAMES
+        .iter()
+        .copied()
+        .filter(|p| getter != "glGetIntegerv" || !p.ends_with("_MATRIX"))
+        .collect()
+}
+
 fn get_all(b: &mut Builder, getter: &str, pnames: &[&str]) {
     for p in pnames {
         b.l(format!("{getter} {p}"));
@@ -666,7 +676,7 @@ fn queries() -> Vec<GenCase> {
             &format!("queries/defaults-{short}"),
             &format!("{getter} of every modelled state value and capability at its initial value"),
         );
-        get_all(&mut b, getter, STATE_PNAMES);
+        get_all(&mut b, getter, &state_pnames(getter));
         get_all(&mut b, getter, CAPS);
         b.get_error();
         out.push(b.finish());
@@ -679,10 +689,27 @@ fn queries() -> Vec<GenCase> {
             ),
         );
         set_state(&mut b);
-        get_all(&mut b, getter, STATE_PNAMES);
+        get_all(&mut b, getter, &state_pnames(getter));
         b.get_error();
         out.push(b.finish());
     }
+
+    let mut b = q(
+        "queries/integer-matrices",
+        "glGetIntegerv of the modelview and projection matrices (GL 1.5 section 6.1.2: \
+         rounded to the nearest integer), at their defaults and after transformations",
+    );
+    for s in ["", "glScalef 2 0.5 4", "glTranslatef 1.4 -2.6 300"] {
+        if !s.is_empty() {
+            b.l(s);
+        }
+        b.l("glGetIntegerv GL_MODELVIEW_MATRIX");
+    }
+    b.l("glMatrixMode GL_PROJECTION")
+        .l("glOrtho -2 2 -1 1 0.5 4");
+    b.l("glGetIntegerv GL_PROJECTION_MATRIX");
+    b.get_error();
+    out.push(b.finish());
 
     let mut b = q(
         "queries/is-enabled",
@@ -907,7 +934,7 @@ fn queries() -> Vec<GenCase> {
     let mut b = q(
         "queries/read-pixels",
         "glReadPixels of flat regions: single pixels, a 3×2 block across two colours, a \
-         block reaching past the window edge, and GL_RGB",
+         block reaching past the window edge, and an empty read",
     );
     b.pixel_ortho();
     b.rect(0.0, 0.0, 20.0, 64.0, 0.0, [1.0, 0.0, 0.0, 1.0]);
@@ -915,7 +942,7 @@ fn queries() -> Vec<GenCase> {
     b.l("glReadPixels 0 0 1 1 GL_RGBA GL_UNSIGNED_BYTE");
     b.l("glReadPixels 63 63 1 1 GL_RGBA GL_UNSIGNED_BYTE");
     b.l("glReadPixels 18 10 3 2 GL_RGBA GL_UNSIGNED_BYTE");
-    b.l("glReadPixels 19 30 2 1 GL_RGB GL_UNSIGNED_BYTE");
+    b.l("glReadPixels 19 30 2 1 GL_RGBA GL_UNSIGNED_BYTE");
     b.l("glReadPixels 62 62 4 4 GL_RGBA GL_UNSIGNED_BYTE");
     b.l("glReadPixels 0 0 0 0 GL_RGBA GL_UNSIGNED_BYTE");
     b.get_error();

@@ -1,0 +1,219 @@
+//! The conformance corpus against its goldens (always) and against live Mesa (when it
+//! can be loaded; with `CI=true` a Mesa that cannot be loaded is a failure).
+
+use minigl::glt::SIGNATURES;
+use minigl_cli::case::{self, Case};
+use minigl_cli::compare::Class;
+use minigl_cli::conformance::{
+    self, default_jobs, par_map, parse_case, read_golden, render_mesa, Reference,
+};
+use minigl_cli::corpus;
+use minigl_mesa::{Backend, Driver, MesaError};
+use std::collections::{BTreeMap, HashSet};
+use std::path::PathBuf;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../conformance")
+}
+
+fn cases() -> Vec<Case> {
+    case::discover(&root().join("cases")).expect("the corpus loads")
+}
+
+fn golden_dir() -> PathBuf {
+    root().join("golden")
+}
+
+#[test]
+fn the_generated_corpus_is_current() {
+    let problems = corpus::check_corpus(&root().join("cases"), corpus::DEFAULT_SEED);
+    assert!(
+        problems.is_empty(),
+        "run `minigl gen-corpus`:\n{}",
+        problems.join("\n")
+    );
+}
+
+#[test]
+fn the_corpus_is_large_and_every_area_is_present() {
+    let cases = cases();
+    assert!(cases.len() >= 150, "{} cases", cases.len());
+    let mut areas: BTreeMap<&str, usize> = BTreeMap::new();
+    for c in &cases {
+        *areas
+            .entry(c.name.split('/').next().unwrap_or(""))
+            .or_default() += 1;
+    }
+    for area in [
+        "lecture",
+        "primitives",
+        "tie",
+        "fans",
+        "depth",
+        "lighting",
+        "clip",
+        "offset",
+        "scissor",
+        "mask",
+        "blend",
+        "transform",
+        "viewport",
+        "errors",
+        "queries",
+        "cull",
+        "functions",
+    ] {
+        assert!(
+            areas.get(area).is_some_and(|n| *n > 0),
+            "no cases in {area}/"
+        );
+    }
+    assert_eq!(areas["primitives"], 10 * 2 * 3 * 2);
+    assert!(areas["depth"] >= 8);
+    for c in &cases {
+        if c.class == Class::Loose {
+            assert!(
+                c.reason.as_deref().is_some_and(|r| r.contains("section")),
+                "{}: a LOOSE case names its spec section",
+                c.name
+            );
+        }
+    }
+}
+
+/// Every modelled function is called by some case.
+#[test]
+fn every_function_is_exercised() {
+    let mut used = HashSet::new();
+    for c in cases() {
+        for line in c.text.lines() {
+            let word = line
+                .split(|ch: char| ch.is_whitespace() || ch == '(')
+                .next()
+                .unwrap_or("");
+            used.insert(word.to_string());
+        }
+    }
+    let missing: Vec<&str> = SIGNATURES
+        .iter()
+        .map(|s| s.name)
+        .filter(|n| !used.contains(*n))
+        .collect();
+    assert!(missing.is_empty(), "functions no case calls: {missing:?}");
+}
+
+#[test]
+fn every_golden_belongs_to_a_case() {
+    let stale = conformance::stale_goldens(&golden_dir(), &cases());
+    assert!(stale.is_empty(), "goldens without a case: {stale:?}");
+}
+
+#[test]
+fn every_case_parses() {
+    for c in cases() {
+        parse_case(&c).unwrap_or_else(|e| panic!("{e}"));
+    }
+}
+
+/// minigl against the stored goldens: every case passes its class and its query lines
+/// are identical.
+#[test]
+fn minigl_matches_the_goldens() {
+    let cases = cases();
+    let results = conformance::run_all(
+        &cases,
+        &Reference::Golden(golden_dir()),
+        default_jobs(),
+        |_| {},
+    );
+    let failures: Vec<String> = results
+        .iter()
+        .filter(|r| !r.passed())
+        .map(|r| {
+            format!(
+                "{} [{}]: {}",
+                r.case.name,
+                r.case.class,
+                r.failure_summary()
+            )
+        })
+        .collect();
+    assert!(
+        failures.is_empty(),
+        "{} of {} cases fail against the goldens:\n{}",
+        failures.len(),
+        cases.len(),
+        failures.join("\n")
+    );
+}
+
+/// True when Mesa can be used; false (skip) when it cannot be loaded, unless CI=true.
+fn mesa_available() -> bool {
+    match conformance::probe_mesa(Backend::OsMesa, Driver::Llvmpipe) {
+        Ok(()) => true,
+        Err(e) => {
+            assert!(
+                std::env::var("CI").as_deref() != Ok("true"),
+                "CI=true and Mesa cannot be loaded: {e}"
+            );
+            eprintln!("skipping: Mesa is not available: {e}");
+            false
+        }
+    }
+}
+
+/// Live Mesa: EGL and OSMesa give the same image and query lines for every case, and
+/// both equal the stored golden.
+#[test]
+fn goldens_are_current_and_egl_equals_osmesa() {
+    if !mesa_available() {
+        return;
+    }
+    let cases = cases();
+    let dir = golden_dir();
+    let problems: Vec<String> = par_map(
+        &cases,
+        default_jobs(),
+        |c| -> Vec<String> {
+            let stream = match parse_case(c) {
+                Ok(s) => s,
+                Err(e) => return vec![e],
+            };
+            let render = |b: Backend| -> Result<conformance::Rendered, String> {
+                render_mesa(&stream, b, Driver::Llvmpipe).map_err(|e: MesaError| e.to_string())
+            };
+            let (egl, osmesa) = match (render(Backend::Egl), render(Backend::OsMesa)) {
+                (Ok(a), Ok(b)) => (a, b),
+                (a, b) => {
+                    return vec![format!(
+                        "{}: Mesa failed: {:?} {:?}",
+                        c.name,
+                        a.err(),
+                        b.err()
+                    )]
+                }
+            };
+            let mut p = Vec::new();
+            if egl.image != osmesa.image {
+                p.push(format!("{}: EGL and OSMesa images differ", c.name));
+            }
+            if egl.queries != osmesa.queries {
+                p.push(format!("{}: EGL and OSMesa query lines differ", c.name));
+            }
+            match read_golden(&dir, &c.name) {
+                Ok(g) if g == osmesa => {}
+                Ok(_) => p.push(format!(
+                    "{}: the golden is stale (run `minigl conformance --update-golden`)",
+                    c.name
+                )),
+                Err(e) => p.push(e),
+            }
+            p
+        },
+        |_| {},
+    )
+    .into_iter()
+    .flatten()
+    .collect();
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
