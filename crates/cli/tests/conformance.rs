@@ -102,6 +102,63 @@ fn every_function_is_exercised() {
     assert!(missing.is_empty(), "functions no case calls: {missing:?}");
 }
 
+/// Enumerants no case uses, each for a reason: outside the modelled subset (a stream
+/// naming them is a replay error), minigl's own extensions (Mesa has none), aliases of
+/// a value other names cover, or an error GL cannot be made to raise.
+const ENUMS_NOT_IN_THE_CORPUS: &[&str] = &[
+    // Unmodelled capabilities, buffers and matrix modes.
+    "GL_ALPHA_TEST",
+    "GL_AUTO_NORMAL",
+    "GL_COLOR_LOGIC_OP",
+    "GL_FOG",
+    "GL_LINE_SMOOTH",
+    "GL_LINE_STIPPLE",
+    "GL_LOGIC_OP",
+    "GL_POINT_SMOOTH",
+    "GL_POLYGON_SMOOTH",
+    "GL_POLYGON_STIPPLE",
+    "GL_STENCIL_TEST",
+    "GL_TEXTURE_1D",
+    "GL_TEXTURE_2D",
+    "GL_ACCUM_BUFFER_BIT",
+    "GL_STENCIL_BUFFER_BIT",
+    "GL_TEXTURE",
+    "GL_COLOR",
+    // glReadPixels formats and types other than GL_RGBA/GL_UNSIGNED_BYTE.
+    "GL_RGB",
+    "GL_BYTE",
+    "GL_SHORT",
+    "GL_UNSIGNED_SHORT",
+    "GL_INT",
+    "GL_UNSIGNED_INT",
+    "GL_FLOAT",
+    "GL_DOUBLE",
+    // minigl extensions.
+    "GL_PHONG_WIN",
+    "GL_PHONG_HINT_WIN",
+    "GL_LIGHT_MODEL_SPECULAR_VECTOR_MINIGL",
+    "GL_REFLECTION_VECTOR_MINIGL",
+    "GL_HALF_VECTOR_MINIGL",
+    // 0, written as GL_FALSE / GL_ZERO / GL_POINTS; and an error no call can raise.
+    "GL_NONE",
+    "GL_OUT_OF_MEMORY",
+];
+
+/// Every other enumerant appears in some case.
+#[test]
+fn every_enum_is_exercised() {
+    let text: String = cases().iter().map(|c| c.text.as_str()).collect();
+    let used: HashSet<&str> = text
+        .split(|ch: char| !(ch.is_ascii_alphanumeric() || ch == '_'))
+        .collect();
+    let missing: Vec<&str> = minigl::gl::ENUM_NAMES
+        .iter()
+        .map(|(n, _)| *n)
+        .filter(|n| !used.contains(n) && !ENUMS_NOT_IN_THE_CORPUS.contains(n))
+        .collect();
+    assert!(missing.is_empty(), "enumerants no case uses: {missing:?}");
+}
+
 #[test]
 fn every_golden_belongs_to_a_case() {
     let stale = conformance::stale_goldens(&golden_dir(), &cases());
