@@ -274,3 +274,65 @@ fn goldens_are_current_and_egl_equals_osmesa() {
     .collect();
     assert!(problems.is_empty(), "{}", problems.join("\n"));
 }
+
+/// The comparison classes on constructed image pairs: each passes what it should and
+/// fails what it should (the finer cases are unit tests in `compare.rs`).
+mod classes {
+    use image::{Rgba, RgbaImage};
+    use minigl_cli::compare::{compare, Class};
+
+    const BG: [u8; 4] = [51, 51, 51, 255];
+
+    /// A 40×40 image with a smooth horizontal ramp in a 20×20 square and a diagonal line.
+    fn scene(shift_line: u32, ramp_offset: i16) -> RgbaImage {
+        let mut img = RgbaImage::from_pixel(40, 40, Rgba(BG));
+        for y in 5..25 {
+            for x in 5..25 {
+                let v = (100 + x as i16 * 4 + ramp_offset).clamp(0, 255) as u8;
+                img.put_pixel(x, y, Rgba([v, 200 - v / 2, 30, 255]));
+            }
+        }
+        for t in 0..30 {
+            img.put_pixel(
+                t + 5,
+                (30 + t / 4 + shift_line).min(39),
+                Rgba([255, 255, 0, 255]),
+            );
+        }
+        img
+    }
+
+    #[test]
+    fn identical_images_pass_every_class() {
+        let a = scene(0, 0);
+        for class in Class::ALL {
+            assert!(compare(class, &a, &a.clone(), BG).passed(), "{class}");
+        }
+    }
+
+    #[test]
+    fn a_shading_difference_passes_shaded_only() {
+        let a = scene(0, 0);
+        let mut b = a.clone();
+        // One pixel in 400 covered off by one: within SHADED.
+        let p = b.get_pixel(10, 10).0;
+        b.put_pixel(10, 10, Rgba([p[0] + 1, p[1], p[2], p[3]]));
+        assert!(!compare(Class::Exact, &a, &b, BG).passed());
+        assert!(compare(Class::Shaded, &a, &b, BG).passed());
+        // A whole ramp off by 3 fails SHADED.
+        let c = scene(0, 3);
+        assert!(!compare(Class::Shaded, &a, &c, BG).passed());
+    }
+
+    #[test]
+    fn a_line_moved_by_one_pixel_passes_loose_only() {
+        let a = scene(0, 0);
+        let b = scene(1, 0);
+        assert!(!compare(Class::Exact, &a, &b, BG).passed());
+        assert!(!compare(Class::Shaded, &a, &b, BG).passed());
+        assert!(compare(Class::Loose, &a, &b, BG).passed());
+        // Moved by two pixels it fails LOOSE too.
+        let c = scene(2, 0);
+        assert!(!compare(Class::Loose, &a, &c, BG).passed());
+    }
+}
