@@ -10,6 +10,11 @@ use crate::pipeline::lighting::LightSetup;
 use crate::pipeline::vertex::VertexSetup;
 use crate::pipeline::{DepthMode, DrawState, FillMode, Shading};
 
+/// Smallest point size and line width rasterized (`GL_POINT_SIZE_RANGE`, `GL_LINE_WIDTH_RANGE`).
+pub const MIN_SIZE: f32 = 1.0;
+/// Largest point size and line width rasterized, as Mesa's llvmpipe (255).
+pub const MAX_SIZE: f32 = 255.0;
+
 fn fill_mode(mode: GLenum) -> FillMode {
     match mode {
         GL_POINT => FillMode::Point,
@@ -130,10 +135,13 @@ impl Context {
             depth_write: st.depth_mask,
             blend,
             color_mask: color_write_mask(st.color_mask),
-            point_size: st.point_size,
-            line_width: st.line_width,
+            // Sizes are clamped to the implementation's range (GL 1.5 sections 3.3, 3.4;
+            // `GL_POINT_SIZE_RANGE`, `GL_LINE_WIDTH_RANGE`).
+            point_size: st.point_size.clamp(MIN_SIZE, MAX_SIZE),
+            line_width: st.line_width.clamp(MIN_SIZE, MAX_SIZE),
             lights: (shading == Shading::Phong)
                 .then(|| LightSetup::new(&st.lighting, &st.lighting.material)),
+            threads: 1,
         }
     }
 }

@@ -49,13 +49,24 @@ impl ClipPlanes {
     }
 
     /// Bit mask of the planes `v` is outside of (NaN coordinates count as outside all).
+    #[inline]
     pub fn outcode(&self, v: &Vertex) -> u32 {
+        let c = v.clip;
+        let view = [
+            c[3] + c[0],
+            c[3] - c[0],
+            c[3] + c[1],
+            c[3] - c[1],
+            c[3] + c[2],
+            c[3] - c[2],
+        ];
         let mut code = 0;
-        for p in 0..self.count() {
-            let d = self.distance(v, p);
-            if d.is_nan() || d < 0.0 {
-                code |= 1 << p;
-            }
+        for (p, d) in view.iter().enumerate() {
+            code |= u32::from(d.is_nan() || *d < 0.0) << p;
+        }
+        for (i, u) in self.user.iter().enumerate() {
+            let d = u[0] * v.eye[0] + u[1] * v.eye[1] + u[2] * v.eye[2] + u[3] * v.eye[3];
+            code |= u32::from(d.is_nan() || d < 0.0) << (VIEW_PLANES + i);
         }
         code
     }

@@ -57,15 +57,45 @@ impl DepthTest for NoDepth {
 /// GL 1.5 section 2.11.1 leaves the conversion's rounding to the implementation).
 #[inline(always)]
 pub fn depth_to_fixed(z: f32) -> u32 {
-    let z = if z >= 0.0 { z.min(1.0) } else { 0.0 };
-    (z * DEPTH_MAX as f32).round_ties_even() as u32
+    // Clamped with compare-selects (NaN and -0 give +0, which converts as 0 does).
+    let z = if z > 0.0 { z } else { 0.0 };
+    let z = if z < 1.0 { z } else { 1.0 };
+    let p = z * DEPTH_MAX as f32;
+    // Round half to even without a libm call (so that spans vectorize): below 2^23,
+    // adding 2^23 leaves the rounded integer in the mantissa; from 2^23 on, f32 holds
+    // only integers and the value is its own rounding.
+    let big = p >= TWO_23;
+    let q = if big { p } else { p + TWO_23 };
+    q.to_bits() - TWO_23_BITS + if big { 1 << 23 } else { 0 }
 }
+
+/// 2^23: from here on every f32 is an integer.
+const TWO_23: f32 = 8_388_608.0;
+/// The bit pattern of 2^23 (the integer k < 2^23 added to it sits in the mantissa).
+const TWO_23_BITS: u32 = 0x4B00_0000;
 
 /// Colour in [0, 1] to 8 bits, rounded to nearest (llvmpipe's float-to-unorm conversion).
 #[inline(always)]
 pub fn color_to_u8(c: f32) -> u8 {
-    let c = if c >= 0.0 { c.min(1.0) } else { 0.0 };
-    (c * 255.0).round_ties_even() as u8
+    color_to_unorm8(c) as u8
+}
+
+/// [`color_to_u8`] as a `u32` in 0..=255, branch-free (the form span loops vectorize).
+#[inline(always)]
+pub fn color_to_unorm8(c: f32) -> u32 {
+    let c = if c > 0.0 { c } else { 0.0 };
+    let c = if c < 1.0 { c } else { 1.0 };
+    // c * 255 is in [0, 255]: adding 2^23 rounds it half to even into the mantissa.
+    (c * 255.0 + TWO_23).to_bits() - TWO_23_BITS
+}
+
+/// Packs RGBA in [0, 1] into RGBA8 (R in the low byte), as [`color_to_u8`] rounds.
+#[inline(always)]
+pub fn pack_color(c: [f32; 4]) -> u32 {
+    color_to_unorm8(c[0])
+        | color_to_unorm8(c[1]) << 8
+        | color_to_unorm8(c[2]) << 16
+        | color_to_unorm8(c[3]) << 24
 }
 
 /// `a * b / 255` rounded, exact for all 8-bit inputs.
@@ -190,7 +220,10 @@ impl Blend for BlendFunc {
 
 /// `glColorMask` as a mask of the bytes to write.
 pub fn color_write_mask(mask: [bool; 4]) -> u32 {
-    mask.iter().enumerate().map(|(i, &m)| if m { 0xFF << (8 * i) } else { 0 }).sum()
+    mask.iter()
+        .enumerate()
+        .map(|(i, &m)| if m { 0xFF << (8 * i) } else { 0 })
+        .sum()
 }
 
 #[cfg(test)]
@@ -216,10 +249,48 @@ mod tests {
     }
 
     #[test]
+    fn conversions_round_half_to_even_like_the_float_definition() {
+        let reference_u8 = |c: f32| {
+            let c = if c >= 0.0 { c.min(1.0) } else { 0.0 };
+            (c * 255.0).round_ties_even() as u8
+        };
+        let reference_depth = |z: f32| {
+            let z = if z >= 0.0 { z.min(1.0) } else { 0.0 };
+            (z * DEPTH_MAX as f32).round_ties_even() as u32
+        };
+        // Every f32 in [0, 1] at a stride, the ties, and values outside.
+        let mut values: Vec<f32> = (0..=(1u32 << 20))
+            .map(|i| i as f32 / (1u32 << 20) as f32)
+            .collect();
+        values.extend((0..=510).map(|i| (i as f32 * 0.5) / 255.0));
+        values.extend((0..=1000).map(|i| f32::from_bits(0x3F80_0000 - i)));
+        values.extend([
+            -0.0,
+            -1.0,
+            2.0,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+            0.5,
+            1.0,
+        ]);
+        for v in values {
+            assert_eq!(color_to_u8(v), reference_u8(v), "colour {v:e}");
+            assert_eq!(depth_to_fixed(v), reference_depth(v), "depth {v:e}");
+        }
+    }
+
+    #[test]
     fn additive_blend_saturates() {
-        let b = BlendFunc { src: Factor::One, dst: Factor::One };
+        let b = BlendFunc {
+            src: Factor::One,
+            dst: Factor::One,
+        };
         assert_eq!(b.apply(0x0101_0101, 0x01FE_0203), 0x02FF_0304);
-        let a = BlendFunc { src: Factor::SrcAlpha, dst: Factor::OneMinusSrcAlpha };
+        let a = BlendFunc {
+            src: Factor::SrcAlpha,
+            dst: Factor::OneMinusSrcAlpha,
+        };
         // 50% of 255 over 0.
         assert_eq!(a.apply(0x80FF_FFFF, 0) & 0xFF, 128);
     }

@@ -118,8 +118,14 @@ impl LightSetup {
                 spot,
                 attenuation: l.attenuation,
                 half_inf,
-                ambient: [mul3(l.ambient, material[0].ambient), mul3(l.ambient, material[1].ambient)],
-                diffuse: [mul3(l.diffuse, material[0].diffuse), mul3(l.diffuse, material[1].diffuse)],
+                ambient: [
+                    mul3(l.ambient, material[0].ambient),
+                    mul3(l.ambient, material[1].ambient),
+                ],
+                diffuse: [
+                    mul3(l.diffuse, material[0].diffuse),
+                    mul3(l.diffuse, material[1].diffuse),
+                ],
                 specular: [
                     mul3(l.specular, material[0].specular),
                     mul3(l.specular, material[1].specular),
@@ -128,7 +134,11 @@ impl LightSetup {
         }
         let scene = |m: &MaterialState| {
             let a = mul3(state.model_ambient, m.ambient);
-            [m.emission[0] + a[0], m.emission[1] + a[1], m.emission[2] + a[2]]
+            [
+                m.emission[0] + a[0],
+                m.emission[1] + a[1],
+                m.emission[2] + a[2],
+            ]
         };
         LightSetup {
             lights,
@@ -154,7 +164,11 @@ impl LightSetup {
         };
         for l in &self.lights {
             let (vp, mut att) = if l.positional {
-                let d = [l.position[0] - eye3[0], l.position[1] - eye3[1], l.position[2] - eye3[2]];
+                let d = [
+                    l.position[0] - eye3[0],
+                    l.position[1] - eye3[1],
+                    l.position[2] - eye3[2],
+                ];
                 let dist = dot(d, d).sqrt();
                 let a = l.attenuation;
                 let denom = a[0] + a[1] * dist + a[2] * dist * dist;
@@ -164,7 +178,11 @@ impl LightSetup {
             };
             if let Some((dir, cos_cutoff, exponent)) = l.spot {
                 let s = -dot(vp, dir);
-                att *= if s > cos_cutoff { lit_pow(s, exponent) } else { 0.0 };
+                att *= if s > cos_cutoff {
+                    lit_pow(s, exponent)
+                } else {
+                    0.0
+                };
             }
             let n_dot_l = dot(normal, vp);
             let diffuse = n_dot_l.max(0.0);
@@ -197,7 +215,12 @@ impl LightSetup {
         let alpha = clamp(self.alpha[face]);
         if separate {
             Lit {
-                primary: [clamp(diffuse_sum[0]), clamp(diffuse_sum[1]), clamp(diffuse_sum[2]), alpha],
+                primary: [
+                    clamp(diffuse_sum[0]),
+                    clamp(diffuse_sum[1]),
+                    clamp(diffuse_sum[2]),
+                    alpha,
+                ],
                 secondary: [clamp(spec_sum[0]), clamp(spec_sum[1]), clamp(spec_sum[2])],
             }
         } else {
@@ -220,11 +243,7 @@ mod tests {
     use crate::api::state::State;
 
     /// The lighting equation term by term in f64, written independently of `shade`.
-    fn reference(
-        st: &LightingState,
-        eye: [f64; 3],
-        n: [f64; 3],
-    ) -> [f64; 3] {
+    fn reference(st: &LightingState, eye: [f64; 3], n: [f64; 3]) -> [f64; 3] {
         let m = &st.material[0];
         let d3 = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
         let nrm = |a: [f64; 3]| {
@@ -236,7 +255,11 @@ mod tests {
             *ci = m.emission[i] as f64 + m.ambient[i] as f64 * st.model_ambient[i] as f64;
         }
         for l in st.lights.iter().filter(|l| l.enabled) {
-            let p = [l.position[0] as f64, l.position[1] as f64, l.position[2] as f64];
+            let p = [
+                l.position[0] as f64,
+                l.position[1] as f64,
+                l.position[2] as f64,
+            ];
             let (vp, att) = if l.position[3] != 0.0 {
                 let d = [p[0] - eye[0], p[1] - eye[1], p[2] - eye[2]];
                 let dist = d3(d, d).sqrt();
@@ -247,7 +270,11 @@ mod tests {
             };
             let ndl = d3(n, vp);
             let h = nrm([vp[0], vp[1], vp[2] + 1.0]);
-            let spec = if ndl > 0.0 { d3(n, h).max(0.0).powf(m.shininess as f64) } else { 0.0 };
+            let spec = if ndl > 0.0 {
+                d3(n, h).max(0.0).powf(m.shininess as f64)
+            } else {
+                0.0
+            };
             #[allow(clippy::needless_range_loop)]
             for i in 0..3 {
                 c[i] += att
@@ -287,7 +314,10 @@ mod tests {
             );
             let want = reference(&st, eye, n);
             for c in 0..3 {
-                assert!((lit.primary[c] as f64 - want[c]).abs() < 2e-6, "{c}: {lit:?} vs {want:?}");
+                assert!(
+                    (lit.primary[c] as f64 - want[c]).abs() < 2e-6,
+                    "{c}: {lit:?} vs {want:?}"
+                );
             }
             assert_eq!(lit.primary[3], 1.0);
         }
@@ -330,9 +360,19 @@ mod tests {
         st.material[0].shininess = 10.0;
         st.model_ambient = [0.0; 4];
         st.material[0].diffuse = [0.0, 0.0, 0.0, 1.0];
-        let half = LightSetup::new(&st, &st.material).shade([0.0, 0.0, -1.0, 1.0], [0.0, 0.0, 1.0], 0, false);
+        let half = LightSetup::new(&st, &st.material).shade(
+            [0.0, 0.0, -1.0, 1.0],
+            [0.0, 0.0, 1.0],
+            0,
+            false,
+        );
         st.specular_vector = SpecularVector::Reflection;
-        let refl = LightSetup::new(&st, &st.material).shade([0.0, 0.0, -1.0, 1.0], [0.0, 0.0, 1.0], 0, false);
+        let refl = LightSetup::new(&st, &st.material).shade(
+            [0.0, 0.0, -1.0, 1.0],
+            [0.0, 0.0, 1.0],
+            0,
+            false,
+        );
         // N·H = cos(22.5°), R·V = cos(45°).
         let h = (22.5f64.to_radians().cos()).powf(10.0);
         let r = (45f64.to_radians().cos()).powf(10.0);

@@ -20,8 +20,11 @@ use clip::{clip_line, clip_polygon, ClipPlanes};
 use fragment::{Blend, BlendFunc, DepthTest};
 use lighting::LightSetup;
 use lines::{draw_line, draw_point, WinVertex};
-use primitive::assemble;
-use raster::{fill_triangle, Affine, Flat, Perspective, PhongShader, Shader, Target, WithSecondary};
+use primitive::{assemble, Assembled};
+use raster::{
+    fill_triangle, Affine, Flat, Perspective, PhongShader, Rows, Shader, Stripe, Target,
+    WithSecondary,
+};
 use setup::{coverage, fixed_area, snap, Plane, PlaneBasis};
 use vertex::Vertex;
 
@@ -100,7 +103,16 @@ pub struct DrawState {
     pub line_width: f32,
     /// Lights for per-fragment lighting.
     pub lights: Option<LightSetup>,
+    /// Rasterizer threads (1: the calling thread only). Large filled draws are split
+    /// into stripes of rows; the result is identical for any count.
+    pub threads: usize,
 }
+
+/// Rows per stripe of a multi-threaded draw, as a shift.
+const STRIPE_SHIFT: u32 = 4;
+
+/// Fewest estimated pixels for which a draw is worth spreading over threads.
+const PARALLEL_MIN_PIXELS: i64 = 1 << 15;
 
 /// Smallest resolvable depth difference of the 24-bit buffer (the `r` of GL 1.5 section 3.5.5).
 const DEPTH_MRD: f32 = 1.0 / 16_777_215.0;
@@ -112,7 +124,11 @@ impl DrawState {
         for (i, p) in pos.iter_mut().enumerate() {
             *p = v.clip[i] * inv_w * self.vp_scale[i] + self.vp_translate[i];
         }
-        WinVertex { pos, inv_w, color: color_of(v, face, self.separate_specular) }
+        WinVertex {
+            pos,
+            inv_w,
+            color: color_of(v, face, self.separate_specular),
+        }
     }
 }
 
@@ -133,8 +149,8 @@ pub fn draw(fb: &mut Framebuffer, ds: &DrawState, mode: GLenum, verts: &[Vertex]
     macro_rules! with_blend {
         ($d:ty) => {
             match ds.blend {
-                None => Drawer::<$d, Replace>::new(fb, ds, Replace).run(mode, verts),
-                Some(b) => Drawer::<$d, BlendFunc>::new(fb, ds, b).run(mode, verts),
+                None => run::<$d, Replace>(fb, ds, Replace, mode, verts),
+                Some(b) => run::<$d, BlendFunc>(fb, ds, b, mode, verts),
             }
         };
     }
@@ -152,57 +168,156 @@ pub fn draw(fb: &mut Framebuffer, ds: &DrawState, mode: GLenum, verts: &[Vertex]
     }
 }
 
+/// Runs one draw, on stripes of rows in parallel when it is filled-only and large.
+fn run<D: DepthTest, B: Blend + Send>(
+    fb: &mut Framebuffer,
+    ds: &DrawState,
+    blend: B,
+    mode: GLenum,
+    verts: &[Vertex],
+) {
+    let prims = assemble(mode, verts.len());
+    let threads = ds.threads.max(1);
+    let parallel = threads > 1
+        && prims.points.is_empty()
+        && prims.lines.is_empty()
+        && ds.fill == [FillMode::Fill; 2]
+        && estimate_pixels(ds, verts, &prims) >= PARALLEL_MIN_PIXELS;
+    if !parallel {
+        let width = fb.width as usize;
+        Drawer::<D, B>::new(Dest::Whole(fb), width, ds, blend).run(&prims, verts);
+        return;
+    }
+    let width = fb.width as usize;
+    let bands = raster::split(fb, STRIPE_SHIFT, threads);
+    std::thread::scope(|s| {
+        let mut bands = bands.into_iter();
+        let mine = bands.next();
+        for stripes in bands {
+            let prims = &prims;
+            s.spawn(move || {
+                Drawer::<D, B>::new(Dest::Band(stripes), width, ds, blend).run(prims, verts)
+            });
+        }
+        if let Some(stripes) = mine {
+            Drawer::<D, B>::new(Dest::Band(stripes), width, ds, blend).run(&prims, verts);
+        }
+    });
+}
+
+/// A cheap upper estimate of the pixels a draw's triangles cover (bounding boxes),
+/// stopping once it reaches [`PARALLEL_MIN_PIXELS`].
+fn estimate_pixels(ds: &DrawState, verts: &[Vertex], prims: &Assembled) -> i64 {
+    let [rx0, ry0, rx1, ry1] = ds.rect;
+    let full = (rx1 - rx0).max(0) * (ry1 - ry0).max(0);
+    let mut sum = 0;
+    for t in &prims.tris {
+        let p = t.v.map(|i| verts[i].clip);
+        if p.iter().any(|c| c[3].is_nan() || c[3] <= 0.0) {
+            return full;
+        }
+        let win = p.map(|c| {
+            [
+                c[0] / c[3] * ds.vp_scale[0] + ds.vp_translate[0],
+                c[1] / c[3] * ds.vp_scale[1] + ds.vp_translate[1],
+            ]
+        });
+        let lo = |k: usize| win[0][k].min(win[1][k]).min(win[2][k]);
+        let hi = |k: usize| win[0][k].max(win[1][k]).max(win[2][k]);
+        let w = (hi(0).min(rx1 as f32) - lo(0).max(rx0 as f32)).max(0.0);
+        let h = (hi(1).min(ry1 as f32) - lo(1).max(ry0 as f32)).max(0.0);
+        sum += (w * h) as i64;
+        if sum >= PARALLEL_MIN_PIXELS {
+            break;
+        }
+    }
+    sum
+}
+
+/// Where a draw writes: the whole framebuffer, or one thread's stripes of rows (filled
+/// triangles only).
+enum Dest<'a> {
+    Whole(&'a mut Framebuffer),
+    Band(Vec<Stripe<'a>>),
+}
+
 /// One draw with its depth test and blend fixed as types.
 struct Drawer<'a, D, B> {
-    fb: &'a mut Framebuffer,
+    dest: Dest<'a>,
+    width: usize,
     ds: &'a DrawState,
     target: Target<B>,
-    _depth: std::marker::PhantomData<D>,
+    _depth: std::marker::PhantomData<fn() -> D>,
 }
 
 impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
-    fn new(fb: &'a mut Framebuffer, ds: &'a DrawState, blend: B) -> Self {
-        let target = Target { blend, color_mask: ds.color_mask, depth_write: ds.depth_write };
-        Drawer { fb, ds, target, _depth: std::marker::PhantomData }
+    fn new(dest: Dest<'a>, width: usize, ds: &'a DrawState, blend: B) -> Self {
+        let target = Target {
+            blend,
+            color_mask: ds.color_mask,
+            depth_write: ds.depth_write,
+        };
+        Drawer {
+            dest,
+            width,
+            ds,
+            target,
+            _depth: std::marker::PhantomData,
+        }
     }
 
-    fn run(&mut self, mode: GLenum, verts: &[Vertex]) {
-        let prims = assemble(mode, verts.len());
+    /// Whether any of rows `y0..=y1` is written by this drawer.
+    fn owns_any(&mut self, y0: i64, y1: i64) -> bool {
+        match &mut self.dest {
+            Dest::Whole(_) => true,
+            Dest::Band(stripes) => Rows::new(self.width, STRIPE_SHIFT, stripes).owns_any(y0, y1),
+        }
+    }
+
+    fn run(&mut self, prims: &Assembled, verts: &[Vertex]) {
         let planes = &self.ds.planes;
-        for &i in &prims.points {
-            if planes.outcode(&verts[i]) == 0 {
-                let w = self.ds.window(&verts[i], 0);
-                draw_point::<D, B>(self.fb, &self.target, self.ds.rect, &w, self.ds.point_size);
+        if let Dest::Whole(fb) = &mut self.dest {
+            for &i in &prims.points {
+                if planes.outcode(&verts[i]) == 0 {
+                    let w = self.ds.window(&verts[i], 0);
+                    draw_point::<D, B>(fb, &self.target, self.ds.rect, &w, self.ds.point_size);
+                }
             }
         }
         for &(a, b, pv) in &prims.lines {
-            let flat = (self.ds.shading == Shading::Flat).then(|| color_of(&verts[pv], 0, self.ds.separate_specular));
+            let flat = (self.ds.shading == Shading::Flat)
+                .then(|| color_of(&verts[pv], 0, self.ds.separate_specular));
             self.line(&verts[a], &verts[b], flat, 0.0);
         }
-        let mut poly = Vec::with_capacity(8);
-        let mut edges = Vec::with_capacity(8);
+        let mut poly = Vec::new();
+        let mut edges = Vec::new();
+        let outcodes: Vec<u32> = if prims.tris.is_empty() {
+            Vec::new()
+        } else {
+            verts.iter().map(|v| planes.outcode(v)).collect()
+        };
         for t in &prims.tris {
-            let tri = [verts[t.v[0]], verts[t.v[1]], verts[t.v[2]]];
-            let codes = tri.map(|v| planes.outcode(&v));
+            let tri = [&verts[t.v[0]], &verts[t.v[1]], &verts[t.v[2]]];
+            let codes = t.v.map(|i| outcodes[i]);
             if codes[0] & codes[1] & codes[2] != 0 {
                 continue;
             }
             let provoking = &verts[t.provoking];
             let mask = codes[0] | codes[1] | codes[2];
             if mask == 0 {
-                self.triangle(&tri, t.edges, provoking);
+                self.triangle(tri, t.edges, provoking);
                 continue;
             }
             poly.clear();
-            poly.extend_from_slice(&tri);
+            poly.extend(tri.iter().map(|v| **v));
             edges.clear();
             edges.extend_from_slice(&t.edges);
             clip_polygon(planes, mask, &mut poly, &mut edges);
             for i in 1..poly.len().saturating_sub(1) {
-                let fan = [poly[0], poly[i], poly[i + 1]];
+                let fan = [&poly[0], &poly[i], &poly[i + 1]];
                 let n = poly.len();
                 let e = [i == 1 && edges[0], edges[i], i == n - 2 && edges[n - 1]];
-                self.triangle(&fan, e, provoking);
+                self.triangle(fan, e, provoking);
             }
         }
     }
@@ -223,13 +338,24 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
         wa.pos[2] += z_offset;
         wb.pos[2] += z_offset;
         let persp = self.ds.perspective;
-        draw_line::<D, B>(self.fb, &self.target, self.ds.rect, &wa, &wb, self.ds.line_width, persp, flat);
+        if let Dest::Whole(fb) = &mut self.dest {
+            draw_line::<D, B>(
+                fb,
+                &self.target,
+                self.ds.rect,
+                &wa,
+                &wb,
+                self.ds.line_width,
+                persp,
+                flat,
+            );
+        }
     }
 
     /// A triangle inside every clip plane, with boundary-edge flags and the provoking vertex.
-    fn triangle(&mut self, tri: &[Vertex; 3], edges: [bool; 3], provoking: &Vertex) {
+    fn triangle(&mut self, tri: [&Vertex; 3], edges: [bool; 3], provoking: &Vertex) {
         let ds = self.ds;
-        let win = tri.map(|v| ds.window(&v, 0));
+        let win = tri.map(|v| ds.window(v, 0));
         let fixed = win.map(|w| (snap(w.pos[0]), snap(w.pos[1])));
         let area = fixed_area(&fixed);
         if area == 0 {
@@ -242,11 +368,22 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
             return;
         }
         let color_face = if ds.two_side { face } else { 0 };
+        let fill = ds.fill[face];
+        let cov = if fill == FillMode::Fill {
+            let Some(cov) = coverage(fixed, area, ds.rect) else {
+                return;
+            };
+            if !self.owns_any(cov.y0, cov.y1) {
+                return;
+            }
+            Some(cov)
+        } else {
+            None
+        };
         let Some(basis) = PlaneBasis::new(win.map(|w| [w.pos[0], w.pos[1]])) else {
             return;
         };
         let mut z = basis.plane(win.map(|w| w.pos[2]));
-        let fill = ds.fill[face];
         let offset_index = match fill {
             FillMode::Fill => 0,
             FillMode::Line => 1,
@@ -256,24 +393,33 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
             Some((factor, units)) => factor * z.dx.abs().max(z.dy.abs()) + units * DEPTH_MRD,
             None => 0.0,
         };
-        let flat = (ds.shading == Shading::Flat).then(|| color_of(provoking, color_face, ds.separate_specular));
+        let flat = (ds.shading == Shading::Flat)
+            .then(|| color_of(provoking, color_face, ds.separate_specular));
         match fill {
             FillMode::Fill => {
                 z.a0 += z_offset;
-                let Some(cov) = coverage(fixed, area, ds.rect) else {
-                    return;
-                };
+                let Some(cov) = cov else { return };
                 match ds.shading {
                     Shading::Flat => self.fill(&cov, &z, &Flat(flat.unwrap_or_default())),
                     Shading::Phong => {
-                        let Some(lights) = ds.lights.as_ref() else { return };
+                        let Some(lights) = ds.lights.as_ref() else {
+                            return;
+                        };
                         let inv_w = basis.plane(win.map(|w| w.inv_w));
                         let pl = |f: &dyn Fn(&Vertex) -> f32| {
-                            basis.plane([f(&tri[0]) * win[0].inv_w, f(&tri[1]) * win[1].inv_w, f(&tri[2]) * win[2].inv_w])
+                            basis.plane([
+                                f(tri[0]) * win[0].inv_w,
+                                f(tri[1]) * win[1].inv_w,
+                                f(tri[2]) * win[2].inv_w,
+                            ])
                         };
                         let shader = PhongShader {
                             eye: [pl(&|v| v.eye[0]), pl(&|v| v.eye[1]), pl(&|v| v.eye[2])],
-                            normal: [pl(&|v| v.normal[0]), pl(&|v| v.normal[1]), pl(&|v| v.normal[2])],
+                            normal: [
+                                pl(&|v| v.normal[0]),
+                                pl(&|v| v.normal[1]),
+                                pl(&|v| v.normal[2]),
+                            ],
                             inv_w,
                             lights,
                             face: color_face,
@@ -293,19 +439,37 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                             let inv_w = basis.plane(win.map(|w| w.inv_w));
                             let per = |c: [[f32; 3]; 4]| Perspective {
                                 color: c.map(|a| {
-                                    basis.plane([a[0] * win[0].inv_w, a[1] * win[1].inv_w, a[2] * win[2].inv_w])
+                                    basis.plane([
+                                        a[0] * win[0].inv_w,
+                                        a[1] * win[1].inv_w,
+                                        a[2] * win[2].inv_w,
+                                    ])
                                 }),
                                 inv_w,
                             };
                             if ds.separate_specular {
-                                self.fill(&cov, &z, &WithSecondary { primary: per(cols), secondary: per(specs) });
+                                self.fill(
+                                    &cov,
+                                    &z,
+                                    &WithSecondary {
+                                        primary: per(cols),
+                                        secondary: per(specs),
+                                    },
+                                );
                             } else {
                                 self.fill(&cov, &z, &per(cols));
                             }
                         } else {
                             let aff = |c: [[f32; 3]; 4]| Affine(c.map(|a| basis.plane(a)));
                             if ds.separate_specular {
-                                self.fill(&cov, &z, &WithSecondary { primary: aff(cols), secondary: aff(specs) });
+                                self.fill(
+                                    &cov,
+                                    &z,
+                                    &WithSecondary {
+                                        primary: aff(cols),
+                                        secondary: aff(specs),
+                                    },
+                                );
                             } else {
                                 self.fill(&cov, &z, &aff(cols));
                             }
@@ -318,12 +482,23 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                     if !edge {
                         continue;
                     }
-                    let (a, b) = (&tri[i], &tri[(i + 1) % 3]);
+                    let (a, b) = (tri[i], tri[(i + 1) % 3]);
                     let mut wa = ds.window(a, color_face);
                     let mut wb = ds.window(b, color_face);
                     wa.pos[2] += z_offset;
                     wb.pos[2] += z_offset;
-                    draw_line::<D, B>(self.fb, &self.target, ds.rect, &wa, &wb, ds.line_width, ds.perspective, flat);
+                    if let Dest::Whole(fb) = &mut self.dest {
+                        draw_line::<D, B>(
+                            fb,
+                            &self.target,
+                            ds.rect,
+                            &wa,
+                            &wb,
+                            ds.line_width,
+                            ds.perspective,
+                            flat,
+                        );
+                    }
                 }
             }
             FillMode::Point => {
@@ -331,18 +506,40 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                     if !edge {
                         continue;
                     }
-                    let mut w = ds.window(&tri[i], color_face);
+                    let mut w = ds.window(tri[i], color_face);
                     w.pos[2] += z_offset;
                     if let Some(c) = flat {
                         w.color = c;
                     }
-                    draw_point::<D, B>(self.fb, &self.target, ds.rect, &w, ds.point_size);
+                    if let Dest::Whole(fb) = &mut self.dest {
+                        draw_point::<D, B>(fb, &self.target, ds.rect, &w, ds.point_size);
+                    }
                 }
             }
         }
     }
 
     fn fill<S: Shader>(&mut self, cov: &setup::Coverage, z: &Plane, shader: &S) {
-        fill_triangle::<S, D, B>(self.fb, &self.target, cov, z, shader);
+        match &mut self.dest {
+            Dest::Whole(fb) => {
+                let mut one = raster::whole(fb);
+                fill_triangle::<S, D, B>(
+                    &mut Rows::new(self.width, raster::WHOLE, &mut one),
+                    &self.target,
+                    cov,
+                    z,
+                    shader,
+                );
+            }
+            Dest::Band(stripes) => {
+                fill_triangle::<S, D, B>(
+                    &mut Rows::new(self.width, STRIPE_SHIFT, stripes),
+                    &self.target,
+                    cov,
+                    z,
+                    shader,
+                );
+            }
+        }
     }
 }

@@ -2,8 +2,21 @@
 //! triangle, line or point, computes each fragment's depth and colour, and hands it to
 //! the fragment operations. Monomorphized over the colour source, the depth test and
 //! the blend, so the inner loop holds no branch on GL state.
+//!
+//! Triangles are filled row by row: the three edge functions give each row's covered
+//! span exactly (integer arithmetic, the same pixels a per-pixel test selects), and the
+//! span is processed in chunks of [`CHUNK`] pixels, one stage at a time (depth values,
+//! colours, then the depth test and writes) in branch-free loops the compiler
+//! vectorizes. Every attribute is still evaluated as `(a0 + dx x) + dy y` at each pixel,
+//! the same operations in the same order as the per-pixel definition, so the result is
+//! bit-identical to it.
+//!
+//! Rows are reached through [`Rows`], which may hold only some stripes of rows of the
+//! framebuffer: threads rasterize disjoint stripes of the same draw, each walking every
+//! triangle in order, so a pixel sees exactly the fragments, in the same order, as in a
+//! single-threaded draw.
 
-use super::fragment::{color_to_u8, depth_to_fixed, Blend, DepthTest};
+use super::fragment::{depth_to_fixed, pack_color, Blend, DepthTest};
 use super::lighting::{normalize, LightSetup};
 use super::setup::{Coverage, Plane};
 use crate::framebuffer::Framebuffer;
@@ -12,6 +25,39 @@ use crate::framebuffer::Framebuffer;
 pub trait Shader {
     /// RGBA at pixel `(x, y)` (pixel indices; centres implied).
     fn color(&self, x: f32, y: f32) -> [f32; 4];
+
+    /// Packed RGBA8 of pixels `x0, x0 + 1, ..` of row `y` into `out` (one per pixel),
+    /// identical to packing [`Shader::color`] pixel by pixel.
+    #[inline(always)]
+    fn span(&self, x0: i64, y: f32, out: &mut [u32]) {
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = pack_color(self.color((x0 as i32 + i as i32) as f32, y));
+        }
+    }
+}
+
+/// A plane evaluated along one row: `(a0 + dx x) + dy y` with `dy y` fixed, in the
+/// operation order of [`Plane::at`].
+#[derive(Clone, Copy)]
+struct RowPlane {
+    a0: f32,
+    dx: f32,
+    dyy: f32,
+}
+
+impl RowPlane {
+    #[inline(always)]
+    fn new(p: &Plane, y: f32) -> RowPlane {
+        RowPlane {
+            a0: p.a0,
+            dx: p.dx,
+            dyy: p.dy * y,
+        }
+    }
+    #[inline(always)]
+    fn at(&self, x: f32) -> f32 {
+        self.a0 + self.dx * x + self.dyy
+    }
 }
 
 /// One colour for the whole primitive (flat shading, or equal vertex colours).
@@ -21,6 +67,10 @@ impl Shader for Flat {
     #[inline(always)]
     fn color(&self, _x: f32, _y: f32) -> [f32; 4] {
         self.0
+    }
+    #[inline(always)]
+    fn span(&self, _x0: i64, _y: f32, out: &mut [u32]) {
+        out.fill(pack_color(self.0));
     }
 }
 
@@ -43,6 +93,48 @@ impl Shader for Perspective {
             self.color[3].at(x, y) * w,
         ]
     }
+    #[inline(always)]
+    fn span(&self, x0: i64, y: f32, out: &mut [u32]) {
+        let iw = RowPlane::new(&self.inv_w, y);
+        let c = self.color.map(|p| RowPlane::new(&p, y));
+        if iw.dx == 0.0 {
+            // 1/w constant along the row (orthographic projections): `dx x` is the same
+            // zero for every x >= 0, so one division gives every pixel's w.
+            let w = 1.0 / iw.at(x0 as f32);
+            if w == 1.0 {
+                // c * 1 == c.
+                return affine_span(&c, x0, out);
+            }
+            for (i, o) in out.iter_mut().enumerate() {
+                let x = (x0 as i32 + i as i32) as f32;
+                *o = pack_color([
+                    c[0].at(x) * w,
+                    c[1].at(x) * w,
+                    c[2].at(x) * w,
+                    c[3].at(x) * w,
+                ]);
+            }
+            return;
+        }
+        for (i, o) in out.iter_mut().enumerate() {
+            let x = (x0 as i32 + i as i32) as f32;
+            let w = 1.0 / iw.at(x);
+            *o = pack_color([
+                c[0].at(x) * w,
+                c[1].at(x) * w,
+                c[2].at(x) * w,
+                c[3].at(x) * w,
+            ]);
+        }
+    }
+}
+
+#[inline(always)]
+fn affine_span(c: &[RowPlane; 4], x0: i64, out: &mut [u32]) {
+    for (i, o) in out.iter_mut().enumerate() {
+        let x = (x0 as i32 + i as i32) as f32;
+        *o = pack_color([c[0].at(x), c[1].at(x), c[2].at(x), c[3].at(x)]);
+    }
 }
 
 /// Screen-linear interpolation (allowed by `GL_PERSPECTIVE_CORRECTION_HINT` = `GL_FASTEST`).
@@ -51,7 +143,16 @@ pub struct Affine(pub [Plane; 4]);
 impl Shader for Affine {
     #[inline(always)]
     fn color(&self, x: f32, y: f32) -> [f32; 4] {
-        [self.0[0].at(x, y), self.0[1].at(x, y), self.0[2].at(x, y), self.0[3].at(x, y)]
+        [
+            self.0[0].at(x, y),
+            self.0[1].at(x, y),
+            self.0[2].at(x, y),
+            self.0[3].at(x, y),
+        ]
+    }
+    #[inline(always)]
+    fn span(&self, x0: i64, y: f32, out: &mut [u32]) {
+        affine_span(&self.0.map(|p| RowPlane::new(&p, y)), x0, out);
     }
 }
 
@@ -74,7 +175,12 @@ impl Shader for PhongShader<'_> {
     #[inline]
     fn color(&self, x: f32, y: f32) -> [f32; 4] {
         let w = 1.0 / self.inv_w.at(x, y);
-        let eye = [self.eye[0].at(x, y) * w, self.eye[1].at(x, y) * w, self.eye[2].at(x, y) * w, 1.0];
+        let eye = [
+            self.eye[0].at(x, y) * w,
+            self.eye[1].at(x, y) * w,
+            self.eye[2].at(x, y) * w,
+            1.0,
+        ];
         let mut n = normalize([
             self.normal[0].at(x, y) * w,
             self.normal[1].at(x, y) * w,
@@ -101,7 +207,12 @@ impl<S: Shader> Shader for WithSecondary<S> {
         let p = self.primary.color(x, y);
         let s = self.secondary.color(x, y);
         let c = |v: f32| if v >= 0.0 { v.min(1.0) } else { 0.0 };
-        [c(p[0]) + c(s[0]), c(p[1]) + c(s[1]), c(p[2]) + c(s[2]), p[3]]
+        [
+            c(p[0]) + c(s[0]),
+            c(p[1]) + c(s[1]),
+            c(p[2]) + c(s[2]),
+            p[3],
+        ]
     }
 }
 
@@ -118,50 +229,255 @@ pub struct Target<B> {
 
 /// Processes one fragment at pixel index `idx` with depth `z` and colour `color`.
 #[inline(always)]
-pub fn fragment<D: DepthTest, B: Blend>(fb: &mut Framebuffer, t: &Target<B>, idx: usize, z: f32, color: [f32; 4]) {
+pub fn fragment<D: DepthTest, B: Blend>(
+    fb: &mut Framebuffer,
+    t: &Target<B>,
+    idx: usize,
+    z: f32,
+    color: [f32; 4],
+) {
+    let Some(stored) = fb.depth.get_mut(idx) else {
+        return;
+    };
     if D::ENABLED {
         let zf = depth_to_fixed(z);
-        if !D::pass(zf, fb.depth[idx]) {
+        if !D::pass(zf, *stored) {
             return;
         }
         if t.depth_write {
-            fb.depth[idx] = zf;
+            *stored = zf;
         }
     }
-    let src = u32::from(color_to_u8(color[0]))
-        | u32::from(color_to_u8(color[1])) << 8
-        | u32::from(color_to_u8(color[2])) << 16
-        | u32::from(color_to_u8(color[3])) << 24;
-    let px = &mut fb.color[idx * 4..idx * 4 + 4];
+    let src = pack_color(color);
+    let Some(px) = fb.color.get_mut(idx * 4..idx * 4 + 4) else {
+        return;
+    };
     let dst = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
     let out = (t.blend.apply(src, dst) & t.color_mask) | (dst & !t.color_mask);
     px.copy_from_slice(&out.to_le_bytes());
 }
 
+/// One stripe of rows: its colour (RGBA8) and depth, or `None` when another
+/// rasterizer owns it.
+pub type Stripe<'a> = Option<(&'a mut [u8], &'a mut [u32])>;
+
+/// Rows of a framebuffer that one rasterizer may write: all of them (one stripe), or
+/// the stripes of `1 << shift` rows that one thread owns.
+pub struct Rows<'s, 'a> {
+    width: usize,
+    shift: u32,
+    stripes: &'s mut [Stripe<'a>],
+}
+
+/// Stripe shift that makes the whole framebuffer one stripe.
+pub const WHOLE: u32 = usize::BITS - 1;
+
+/// The whole of `fb` as one stripe (for [`Rows::new`] with shift [`WHOLE`]).
+pub fn whole(fb: &mut Framebuffer) -> [Stripe<'_>; 1] {
+    [Some((&mut fb.color[..], &mut fb.depth[..]))]
+}
+
+/// Splits `fb` into stripes of `1 << shift` rows dealt round-robin to `n` owners: the
+/// stripe list of each owner (every list has one slot per stripe).
+pub fn split(fb: &mut Framebuffer, shift: u32, n: usize) -> Vec<Vec<Stripe<'_>>> {
+    let n = n.max(1);
+    let width = fb.width as usize;
+    let rows = 1usize << shift;
+    let count = (fb.height as usize).div_ceil(rows);
+    let mut out: Vec<Vec<Stripe<'_>>> = (0..n).map(|_| Vec::with_capacity(count)).collect();
+    let color = fb.color.chunks_mut(width * 4 * rows);
+    let depth = fb.depth.chunks_mut(width * rows);
+    for (i, (c, d)) in color.zip(depth).enumerate() {
+        let mut stripe = Some((c, d));
+        for (k, r) in out.iter_mut().enumerate() {
+            r.push(if i % n == k { stripe.take() } else { None });
+        }
+    }
+    out
+}
+
+impl<'s, 'a> Rows<'s, 'a> {
+    /// Rows of width `width` in stripes of `1 << shift` rows.
+    pub fn new(width: usize, shift: u32, stripes: &'s mut [Stripe<'a>]) -> Rows<'s, 'a> {
+        Rows {
+            width,
+            shift,
+            stripes,
+        }
+    }
+
+    /// Whether any row in `y0..=y1` is writable here.
+    pub fn owns_any(&self, y0: i64, y1: i64) -> bool {
+        if y1 < y0 || y1 < 0 {
+            return false;
+        }
+        let (s0, s1) = (
+            (y0.max(0) as usize) >> self.shift,
+            (y1 as usize) >> self.shift,
+        );
+        (s0..=s1.min(self.stripes.len().saturating_sub(1))).any(|s| self.stripes[s].is_some())
+    }
+
+    /// Colour (RGBA8) and depth of row `y`, or `None` when it is not writable here.
+    #[inline]
+    fn row(&mut self, y: i64) -> Option<(&mut [u8], &mut [u32])> {
+        let y = usize::try_from(y).ok()?;
+        let local = y & ((1usize << self.shift) - 1);
+        let (c, d) = self.stripes.get_mut(y >> self.shift)?.as_mut()?;
+        let w = self.width;
+        Some((
+            c.get_mut(local * w * 4..(local + 1) * w * 4)?,
+            d.get_mut(local * w..(local + 1) * w)?,
+        ))
+    }
+}
+
+/// Pixels per chunk of a span (the stack buffers of the staged span loops).
+pub const CHUNK: usize = 64;
+
+/// Box widths below which a row's span is found by stepping rather than dividing.
+const NARROW: i64 = 24;
+
+/// The covered pixels `x0..=x1` of a row where `edges` (values `c` at `x0`) are all >= 0.
+#[inline]
+fn row_span(edges: &[super::setup::Edge; 3], c: [i64; 3], x0: i64, x1: i64) -> (i64, i64) {
+    if x1 - x0 < NARROW {
+        // Narrow boxes: step the edge functions (the covered run of a convex triangle
+        // is contiguous), cheaper than three divisions.
+        let [mut c0, mut c1, mut c2] = c;
+        let [s0, s1, s2] = edges.each_ref().map(|e| e.step_x);
+        let mut x = x0;
+        while x <= x1 && (c0 | c1 | c2) < 0 {
+            (c0, c1, c2, x) = (c0 + s0, c1 + s1, c2 + s2, x + 1);
+        }
+        let lo = x;
+        while x <= x1 && (c0 | c1 | c2) >= 0 {
+            (c0, c1, c2, x) = (c0 + s0, c1 + s1, c2 + s2, x + 1);
+        }
+        return (lo, x - 1);
+    }
+    let (mut lo, mut hi) = (x0, x1);
+    for (e, &c) in edges.iter().zip(c.iter()) {
+        let s = e.step_x;
+        if s > 0 {
+            // c + s k >= 0  <=>  k >= ceil(-c / s)
+            if c < 0 {
+                lo = lo.max(x0 + (-c + s - 1) / s);
+            }
+        } else if s < 0 {
+            // c - |s| k >= 0  <=>  k <= floor(c / |s|)
+            if c < 0 {
+                return (1, 0);
+            }
+            hi = hi.min(x0 + c / -s);
+        } else if c < 0 {
+            return (1, 0);
+        }
+    }
+    (lo, hi)
+}
+
+/// Depth test, blend and writes for one chunk: `z` and `src` per pixel over the stored
+/// `depth` and `color` (RGBA8 as little-endian words) of the same pixels.
+#[inline(always)]
+fn write_chunk<D: DepthTest, B: Blend, const DEPTH_WRITE: bool>(
+    t: &Target<B>,
+    z: &[u32],
+    src: &[u32],
+    depth: &mut [u32],
+    color: &mut [u32],
+) {
+    let n = z.len().min(src.len()).min(depth.len()).min(color.len());
+    let (z, src, depth, color) = (&z[..n], &src[..n], &mut depth[..n], &mut color[..n]);
+    let mask = t.color_mask;
+    for i in 0..n {
+        let dst = u32::from_le(color[i]);
+        let pass = !D::ENABLED || D::pass(z[i], depth[i]);
+        if D::ENABLED && DEPTH_WRITE {
+            depth[i] = if pass { z[i] } else { depth[i] };
+        }
+        let out = (t.blend.apply(src[i], dst) & mask) | (dst & !mask);
+        color[i] = (if pass { out } else { dst }).to_le();
+    }
+}
+
+/// [`write_chunk`] with the depth write chosen at run time.
+#[inline(always)]
+fn write<D: DepthTest, B: Blend>(
+    t: &Target<B>,
+    z: &[u32],
+    src: &[u32],
+    depth: &mut [u32],
+    color: &mut [u32],
+) {
+    if t.depth_write {
+        write_chunk::<D, B, true>(t, z, src, depth, color);
+    } else {
+        write_chunk::<D, B, false>(t, z, src, depth, color);
+    }
+}
+
 /// Fills a triangle: every pixel whose centre passes the three edge functions.
 pub fn fill_triangle<S: Shader, D: DepthTest, B: Blend>(
-    fb: &mut Framebuffer,
+    rows: &mut Rows<'_, '_>,
     target: &Target<B>,
     cov: &Coverage,
     z: &Plane,
     shader: &S,
 ) {
-    let [e0, e1, e2] = cov.edges;
-    let width = fb.width as usize;
+    let edges = &cov.edges;
+    let mut zbuf = [0u32; CHUNK];
+    let mut cbuf = [0u32; CHUNK];
+    let mut wbuf = [0u32; CHUNK];
     for y in cov.y0..=cov.y1 {
-        let mut c0 = e0.at(cov.x0, y);
-        let mut c1 = e1.at(cov.x0, y);
-        let mut c2 = e2.at(cov.x0, y);
-        let row = y as usize * width;
+        let Some((color_row, depth_row)) = rows.row(y) else {
+            continue;
+        };
+        let c = edges.each_ref().map(|e| e.at(cov.x0, y));
+        let (lo, hi) = row_span(edges, c, cov.x0, cov.x1);
+        if lo > hi || lo < 0 {
+            continue;
+        }
         let fy = y as f32;
-        for x in cov.x0..=cov.x1 {
-            if (c0 | c1 | c2) >= 0 {
-                let fx = x as f32;
-                fragment::<D, B>(fb, target, row + x as usize, z.at(fx, fy), shader.color(fx, fy));
+        let zr = RowPlane::new(z, fy);
+        let mut x = lo;
+        while x <= hi {
+            let n = ((hi - x + 1) as usize).min(CHUNK);
+            let xs = x as usize;
+            let (Some(depth), Some(color)) = (
+                depth_row.get_mut(xs..xs + n),
+                color_row.get_mut(xs * 4..(xs + n) * 4),
+            ) else {
+                break;
+            };
+            let zs = &mut zbuf[..n];
+            if D::ENABLED {
+                if zr.dx == 0.0 {
+                    // Depth constant along the row (`dx x` is the same zero for all x >= 0).
+                    zs.fill(depth_to_fixed(zr.at(x as f32)));
+                } else {
+                    for (i, o) in zs.iter_mut().enumerate() {
+                        *o = depth_to_fixed(zr.at((x as i32 + i as i32) as f32));
+                    }
+                }
             }
-            c0 += e0.step_x;
-            c1 += e1.step_x;
-            c2 += e2.step_x;
+            let cs = &mut cbuf[..n];
+            shader.span(x, fy, cs);
+            match bytemuck::try_cast_slice_mut::<u8, u32>(color) {
+                Ok(words) => write::<D, B>(target, zs, cs, depth, words),
+                Err(_) => {
+                    // Unaligned colour storage: through a word buffer.
+                    let words = &mut wbuf[..n];
+                    for (w, px) in words.iter_mut().zip(color.chunks_exact(4)) {
+                        *w = u32::from_ne_bytes([px[0], px[1], px[2], px[3]]);
+                    }
+                    write::<D, B>(target, zs, cs, depth, words);
+                    for (w, px) in words.iter().zip(color.chunks_exact_mut(4)) {
+                        px.copy_from_slice(&w.to_ne_bytes());
+                    }
+                }
+            }
+            x += n as i64;
         }
     }
 }

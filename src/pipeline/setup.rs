@@ -51,7 +51,11 @@ impl Edge {
             dy < 0 || (dy == 0 && dx < 0)
         };
         let c = dy * a.0 - dx * a.1 - i64::from(!included);
-        Edge { step_x: -dy * FIXED_ONE, step_y: dx * FIXED_ONE, c }
+        Edge {
+            step_x: -dy * FIXED_ONE,
+            step_y: dx * FIXED_ONE,
+            c,
+        }
     }
 
     /// The value at pixel `(x, y)`.
@@ -80,7 +84,11 @@ impl Plane {
     }
     /// A constant.
     pub fn constant(v: f32) -> Plane {
-        Plane { a0: v, dx: 0.0, dy: 0.0 }
+        Plane {
+            a0: v,
+            dx: 0.0,
+            dy: 0.0,
+        }
     }
 }
 
@@ -108,7 +116,15 @@ impl PlaneBasis {
         let dy20 = p[2][1] - p[0][1];
         let area = dx01 * dy20 - dx20 * dy01;
         let inv_area = 1.0 / area;
-        (area != 0.0 && inv_area.is_finite()).then_some(PlaneBasis { x0, y0, dx01, dy01, dx20, dy20, inv_area })
+        (area != 0.0 && inv_area.is_finite()).then_some(PlaneBasis {
+            x0,
+            y0,
+            dx01,
+            dy01,
+            dx20,
+            dy20,
+            inv_area,
+        })
     }
 
     /// The plane through values `a` at the three vertices.
@@ -147,7 +163,11 @@ pub fn fixed_area(p: &[(i64, i64); 3]) -> i64 {
 /// the pixel rectangle `rect` = [x0, y0, x1, y1) . `None` when no pixel can be covered.
 pub fn coverage(p: [(i64, i64); 3], area: i64, rect: [i64; 4]) -> Option<Coverage> {
     let p = if area > 0 { p } else { [p[0], p[2], p[1]] };
-    let edges = [Edge::new(p[0], p[1]), Edge::new(p[1], p[2]), Edge::new(p[2], p[0])];
+    let edges = [
+        Edge::new(p[0], p[1]),
+        Edge::new(p[1], p[2]),
+        Edge::new(p[2], p[0]),
+    ];
     let min_x = p[0].0.min(p[1].0).min(p[2].0);
     let max_x = p[0].0.max(p[1].0).max(p[2].0);
     let min_y = p[0].1.min(p[1].1).min(p[2].1);
@@ -159,7 +179,13 @@ pub fn coverage(p: [(i64, i64); 3], area: i64, rect: [i64; 4]) -> Option<Coverag
     let y0 = ceil(min_y).max(rect[1]);
     let x1 = floor(max_x).min(rect[2] - 1);
     let y1 = floor(max_y).min(rect[3] - 1);
-    (x0 <= x1 && y0 <= y1).then_some(Coverage { edges, x0, y0, x1, y1 })
+    (x0 <= x1 && y0 <= y1).then_some(Coverage {
+        edges,
+        x0,
+        y0,
+        x1,
+        y1,
+    })
 }
 
 #[cfg(test)]

@@ -66,8 +66,16 @@ impl VertexSetup {
     /// Runs the per-vertex stage on object position `obj` with the current colour and normal.
     pub fn process(&self, obj: [f32; 4], color: [f32; 4], normal: [f32; 3]) -> Vertex {
         let clip = transform(&self.mvp, obj);
-        let eye = if self.need_eye { transform(&self.modelview, obj) } else { [0.0; 4] };
-        let mut v = Vertex { clip, eye, ..Vertex::default() };
+        let eye = if self.need_eye {
+            transform(&self.modelview, obj)
+        } else {
+            [0.0; 4]
+        };
+        let mut v = Vertex {
+            clip,
+            eye,
+            ..Vertex::default()
+        };
         match &self.lighting {
             Some(lights) => {
                 let n = self.eye_normal(normal);
@@ -79,7 +87,8 @@ impl VertexSetup {
                     v.color[0] = front.primary;
                     v.spec[0] = front.secondary;
                     if self.two_side {
-                        let back = lights.shade(eye, [-n[0], -n[1], -n[2]], 1, self.separate_specular);
+                        let back =
+                            lights.shade(eye, [-n[0], -n[1], -n[2]], 1, self.separate_specular);
                         v.color[1] = back.primary;
                         v.spec[1] = back.secondary;
                     } else {
