@@ -4,9 +4,10 @@
 use crate::compare::{compare, Class};
 use crate::conformance::{self, background, render_mesa, Rendered};
 use image::RgbaImage;
+use minigl::gl::{enum_name, GL_NO_ERROR};
 use minigl::glt::{self, Recorder, Stream};
 use minigl::lecture::{self, LightAt, Lighting, Mode, RenderOptions, Scene};
-use minigl::Context;
+use minigl::{Context, Gl};
 use minigl_mesa::{Backend, Driver};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -130,7 +131,18 @@ pub fn render_scene(scene: &Scene, opts: &RenderOptions) -> Result<(Context, Str
     let ctx = Context::new(opts.width, opts.height).map_err(|e| e.to_string())?;
     let mut rec = Recorder::new(ctx);
     lecture::render(scene, opts, &mut rec).map_err(|e| e.to_string())?;
-    Ok(rec.finish(opts.width, opts.height))
+    let (mut ctx, stream) = rec.finish(opts.width, opts.height);
+    if let Some(u) = ctx.unmodelled() {
+        return Err(format!("minigl: {u}"));
+    }
+    let error = ctx.get_error();
+    if error != GL_NO_ERROR {
+        let name = enum_name(error).unwrap_or("an unknown error");
+        return Err(format!(
+            "minigl: GL reported {name} while rendering the scene"
+        ));
+    }
+    Ok((ctx, stream))
 }
 
 /// The class a scene's display mode is compared under, or `None` when the stream
@@ -211,7 +223,7 @@ pub fn run_demos(args: &DemoArgs) -> Result<ExitCode, String> {
     };
     if let Err(e) = &mesa {
         if !args.no_mesa {
-            println!("(Mesa is not available: {e}; images are not compared)");
+            outln!("(Mesa is not available: {e}; images are not compared)");
         }
     }
     let mut demos = vec![
@@ -265,13 +277,13 @@ pub fn run_demos(args: &DemoArgs) -> Result<ExitCode, String> {
             (Ok(()), None) => line.push_str(&format!("  {}", d.note.unwrap_or(""))),
             _ => {}
         }
-        println!("{line}");
+        outln!("{line}");
     }
     let path = args.out.join("sphere-flat-gouraud-phong.png");
     figure
         .save(&path)
         .map_err(|e| format!("{}: {e}", path.display()))?;
-    println!(
+    outln!(
         "{}  {}x{}  flat | Gouraud | Phong",
         path.display(),
         figure.width(),
@@ -332,7 +344,7 @@ pub fn run_render(a: &RenderArgs) -> Result<ExitCode, String> {
         .save(&a.output)
         .map_err(|e| format!("{}: {e}", a.output.display()))?;
     for q in queries {
-        println!("{q}");
+        outln!("{q}");
     }
     eprintln!(
         "{}  {}x{}",

@@ -2,6 +2,16 @@
 //! classes, the harness that runs every case through minigl and Mesa, and the HTML report.
 
 pub mod case;
+/// `println!` that never panics: a closed standard output (`minigl ... | head`) ends the
+/// output quietly instead of aborting the command.
+#[macro_export]
+macro_rules! outln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout().lock(), $($arg)*);
+    }};
+}
+
 pub mod compare;
 pub mod conformance;
 pub mod corpus;

@@ -2,7 +2,7 @@
 
 use clap::{Parser, Subcommand, ValueEnum};
 use minigl_cli::conformance::{self, CaseResult, Reference};
-use minigl_cli::{case, corpus, demos, report};
+use minigl_cli::{case, corpus, demos, outln, report};
 use minigl_mesa::{Backend, Driver};
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -109,16 +109,16 @@ fn run_gen_corpus(a: &GenCorpusArgs) -> Result<ExitCode, String> {
     if a.check {
         let problems = corpus::check_corpus(&a.out, a.seed);
         for p in &problems {
-            println!("{p}");
+            outln!("{p}");
         }
         if problems.is_empty() {
-            println!("{}: the generated corpus is current", a.out.display());
+            outln!("{}: the generated corpus is current", a.out.display());
             return Ok(ExitCode::SUCCESS);
         }
         return Ok(ExitCode::FAILURE);
     }
     let (n, written, removed) = corpus::write_corpus(&a.out, a.seed)?;
-    println!(
+    outln!(
         "{}: {n} generated cases ({written} written, {removed} removed)",
         a.out.display()
     );
@@ -176,7 +176,7 @@ fn run_conformance(a: &ConformanceArgs) -> Result<ExitCode, String> {
         }
         let n =
             conformance::update_goldens(&cases, &a.golden, backend, jobs, |e| eprintln!("{e}"))?;
-        println!(
+        outln!(
             "{}: {n} goldens written (Mesa llvmpipe, {})",
             a.golden.display(),
             conformance::backend_name(backend)
@@ -193,7 +193,7 @@ fn run_conformance(a: &ConformanceArgs) -> Result<ExitCode, String> {
             }
         }
     };
-    println!(
+    outln!(
         "{} cases: minigl against {}",
         cases.len(),
         reference.describe()
@@ -211,12 +211,12 @@ fn run_conformance(a: &ConformanceArgs) -> Result<ExitCode, String> {
             b.set_message(r.case.name.clone());
             b.inc(1);
         }
-        None => println!("{}", status_line(r)),
+        None => outln!("{}", status_line(r)),
     });
     if let Some(b) = &bar {
         b.finish_and_clear();
         for r in results.iter().filter(|r| !r.passed()) {
-            println!("{}", status_line(r));
+            outln!("{}", status_line(r));
         }
     }
     if let Reference::Mesa {
@@ -226,7 +226,7 @@ fn run_conformance(a: &ConformanceArgs) -> Result<ExitCode, String> {
     {
         let stale = conformance::stale_against_goldens(&results, &a.golden);
         if !stale.is_empty() {
-            println!(
+            outln!(
                 "warning: {} goldens differ from live Mesa llvmpipe (run `minigl conformance --update-golden`): {}",
                 stale.len(),
                 abbreviate(&stale, 8)
@@ -235,10 +235,10 @@ fn run_conformance(a: &ConformanceArgs) -> Result<ExitCode, String> {
     }
     if let Some(dir) = &a.report {
         let index = report::write_report(dir, &results, &reference.describe())?;
-        println!("report: {}", index.display());
+        outln!("report: {}", index.display());
     }
     let failed = results.iter().filter(|r| !r.passed()).count();
-    println!("{} passed, {failed} failed", results.len() - failed);
+    outln!("{} passed, {failed} failed", results.len() - failed);
     Ok(if failed == 0 {
         ExitCode::SUCCESS
     } else {

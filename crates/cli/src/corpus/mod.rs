@@ -269,6 +269,11 @@ pub(crate) const PALETTE: [[f32; 3]; 12] = [
     [1.0, 1.0, 1.0],
 ];
 
+/// An opaque RGBA colour.
+pub(crate) fn rgba(c: [f32; 3]) -> [f32; 4] {
+    [c[0], c[1], c[2], 1.0]
+}
+
 /// The background most streams clear to (8-bit value 51).
 pub(crate) const BG: [f32; 4] = [0.2, 0.2, 0.2, 1.0];
 

@@ -2,7 +2,7 @@
 //! depth (`depth/`), scissor, masks, blending, polygon offset, culling, viewport and
 //! depth range, and clipping (`clip/`).
 
-use super::{d, f, reasons, Builder, GenCase, Rng, BG, PALETTE};
+use super::{d, f, reasons, rgba, Builder, GenCase, Rng, BG, PALETTE};
 use crate::compare::Class;
 
 pub(crate) fn cases(seed: u64) -> Vec<GenCase> {
@@ -18,10 +18,6 @@ pub(crate) fn cases(seed: u64) -> Vec<GenCase> {
     out.extend(viewport());
     out.extend(clip());
     out
-}
-
-fn rgba(c: [f32; 3]) -> [f32; 4] {
-    [c[0], c[1], c[2], 1.0]
 }
 
 /// The additive colour of the counting cases: 8-bit (64, 32, 16, 1), so a pixel hit

@@ -1,7 +1,7 @@
 //! State areas: transformations (`transform/`), GL errors (`errors/`), state queries
 //! (`queries/`) and the remaining entry points (`functions/`).
 
-use super::{reasons, Builder, GenCase, BG, PALETTE};
+use super::{reasons, rgba, Builder, GenCase, BG, PALETTE};
 use crate::compare::Class;
 
 pub(crate) fn cases() -> Vec<GenCase> {
@@ -11,10 +11,6 @@ pub(crate) fn cases() -> Vec<GenCase> {
     out.extend(queries());
     out.extend(functions());
     out
-}
-
-fn rgba(c: [f32; 3]) -> [f32; 4] {
-    [c[0], c[1], c[2], 1.0]
 }
 
 // ---------------------------------------------------------------------------------
