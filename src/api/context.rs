@@ -98,6 +98,9 @@ pub struct Context {
     pub(crate) unmodelled: Option<Unmodelled>,
     /// Capabilities outside the subset that were enabled (for `glIsEnabled`).
     pub(crate) unmodelled_caps: Vec<GLenum>,
+    /// Rendering profile and rasterizer threads (`crate::profile`).
+    pub(crate) profile: crate::profile::Profile,
+    pub(crate) threads: usize,
 }
 
 /// Most vertices one `glBegin`/`glEnd` may hold (about 1.2 GiB of vertex data);
@@ -123,6 +126,8 @@ impl Context {
             vertex_setup: None,
             unmodelled: None,
             unmodelled_caps: Vec::new(),
+            profile: crate::profile::Profile::Exact,
+            threads: 1,
         })
     }
 

@@ -125,8 +125,8 @@ impl Context {
             two_side: lit && st.lighting.two_side,
             separate_specular: lit && st.lighting.separate_specular && shading != Shading::Phong,
             // Mesa interpolates perspective-correctly whatever the hint (GL 1.5 section 5.6: hints
-            // may be ignored); the `fast` profile honours GL_FASTEST.
-            perspective: true,
+            // may be ignored); the `fast` profile takes GL_FASTEST's screen-linear interpolation.
+            perspective: self.profile != crate::profile::Profile::Fast,
             depth: if st.depth_test {
                 DepthMode::Test(st.depth_func)
             } else {
@@ -141,7 +141,8 @@ impl Context {
             line_width: st.line_width.clamp(MIN_SIZE, MAX_SIZE),
             lights: (shading == Shading::Phong)
                 .then(|| LightSetup::new(&st.lighting, &st.lighting.material)),
-            threads: 1,
+            threads: self.threads,
+            profile: self.profile,
         }
     }
 }

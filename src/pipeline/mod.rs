@@ -16,14 +16,15 @@ pub mod raster;
 pub mod setup;
 pub mod vertex;
 
+use crate::profile::Profile;
 use clip::{clip_line, clip_polygon, ClipPlanes};
 use fragment::{Blend, BlendFunc, DepthTest};
 use lighting::LightSetup;
 use lines::{draw_line, draw_point, WinVertex};
 use primitive::{assemble, Assembled};
 use raster::{
-    fill_triangle, Affine, Flat, Perspective, PhongShader, Rows, Shader, Stripe, Target,
-    WithSecondary,
+    fill_triangle, Affine, Flat, Perspective, PhongShader, Plane64, Reference, Rows, Shader,
+    Stripe, Target, WithSecondary,
 };
 use setup::{coverage, fixed_area, snap, Plane, PlaneBasis};
 use vertex::Vertex;
@@ -103,6 +104,8 @@ pub struct DrawState {
     pub line_width: f32,
     /// Lights for per-fragment lighting.
     pub lights: Option<LightSetup>,
+    /// Rendering profile (`crate::profile`).
+    pub profile: crate::profile::Profile,
     /// Rasterizer threads (1: the calling thread only). Large filled draws are split
     /// into stripes of rows; the result is identical for any count.
     pub threads: usize,
@@ -435,6 +438,34 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                             let s = v.spec[color_face];
                             [s[0], s[1], s[2], 0.0]
                         }));
+                        if ds.profile == Profile::Reference && !ds.separate_specular {
+                            let p64 = win.map(|w| [f64::from(w.pos[0]), f64::from(w.pos[1])]);
+                            let iw = tri.map(|v| 1.0 / f64::from(v.clip[3]));
+                            let inv_w = Plane64::through(p64, iw);
+                            let color = cols.map(|a| {
+                                Plane64::through(
+                                    p64,
+                                    [
+                                        f64::from(a[0]) * iw[0],
+                                        f64::from(a[1]) * iw[1],
+                                        f64::from(a[2]) * iw[2],
+                                    ],
+                                )
+                            });
+                            if let (Some(inv_w), [Some(r), Some(g), Some(b), Some(a)]) =
+                                (inv_w, color)
+                            {
+                                self.fill(
+                                    &cov,
+                                    &z,
+                                    &Reference {
+                                        color: [r, g, b, a],
+                                        inv_w,
+                                    },
+                                );
+                                return;
+                            }
+                        }
                         if ds.perspective {
                             let inv_w = basis.plane(win.map(|w| w.inv_w));
                             let per = |c: [[f32; 3]; 4]| Perspective {

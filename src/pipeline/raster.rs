@@ -156,6 +156,66 @@ impl Shader for Affine {
     }
 }
 
+/// A plane `a0 + dx x + dy y` in double precision (the `reference` profile).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Plane64 {
+    /// Value at pixel (0, 0).
+    pub a0: f64,
+    /// Gradient in x.
+    pub dx: f64,
+    /// Gradient in y.
+    pub dy: f64,
+}
+
+impl Plane64 {
+    /// The plane through values `a` at window positions `p` (pixel centres at +0.5),
+    /// `None` for a degenerate triangle.
+    pub fn through(p: [[f64; 2]; 3], a: [f64; 3]) -> Option<Plane64> {
+        let (x0, y0) = (p[0][0] - 0.5, p[0][1] - 0.5);
+        let (dx01, dy01) = (p[0][0] - p[1][0], p[0][1] - p[1][1]);
+        let (dx20, dy20) = (p[2][0] - p[0][0], p[2][1] - p[0][1]);
+        let area = dx01 * dy20 - dx20 * dy01;
+        if area == 0.0 || !area.is_finite() {
+            return None;
+        }
+        let (da01, da20) = (a[0] - a[1], a[2] - a[0]);
+        let dx = (da01 * dy20 - dy01 * da20) / area;
+        let dy = (dx01 * da20 - da01 * dx20) / area;
+        Some(Plane64 {
+            a0: a[0] - (dx * x0 + dy * y0),
+            dx,
+            dy,
+        })
+    }
+    #[inline(always)]
+    fn at(&self, x: f64, y: f64) -> f64 {
+        self.a0 + self.dx * x + self.dy * y
+    }
+}
+
+/// Perspective-correct colour in double precision, rounded once (the `reference` profile).
+#[derive(Clone, Copy, Debug)]
+pub struct Reference {
+    /// Planes of colour / w (RGBA).
+    pub color: [Plane64; 4],
+    /// Plane of 1 / w.
+    pub inv_w: Plane64,
+}
+
+impl Shader for Reference {
+    #[inline]
+    fn color(&self, x: f32, y: f32) -> [f32; 4] {
+        let (x, y) = (f64::from(x), f64::from(y));
+        let w = 1.0 / self.inv_w.at(x, y);
+        self.color.map(|p| {
+            let c = (p.at(x, y) * w).clamp(0.0, 1.0);
+            // Rounded to the nearest 8-bit value here, so the single-precision packing
+            // after it is exact.
+            ((c * 255.0).round() / 255.0) as f32
+        })
+    }
+}
+
 /// Per-fragment lighting (`GL_PHONG_WIN`): eye position and normal interpolated
 /// perspective-correctly, the lighting equation evaluated at every pixel.
 #[derive(Clone, Debug)]
