@@ -82,9 +82,7 @@ pub fn parse_header(text: &str, file: &str) -> Result<Header, String> {
 
 /// Every `*.glt` below `dir`, sorted by name, with its header read.
 pub fn discover(dir: &Path) -> Result<Vec<Case>, String> {
-    let mut files = Vec::new();
-    collect(dir, &mut files)?;
-    files.sort();
+    let files = files_below(dir, &["glt"])?;
     let mut cases = Vec::with_capacity(files.len());
     for path in files {
         let text = std::fs::read_to_string(&path)
@@ -108,19 +106,27 @@ pub fn discover(dir: &Path) -> Result<Vec<Case>, String> {
     Ok(cases)
 }
 
-fn collect(dir: &Path, out: &mut Vec<PathBuf>) -> Result<(), String> {
-    let entries =
-        std::fs::read_dir(dir).map_err(|e| format!("{}: cannot list: {e}", dir.display()))?;
-    for entry in entries {
-        let entry = entry.map_err(|e| format!("{}: {e}", dir.display()))?;
-        let path = entry.path();
-        if path.is_dir() {
-            collect(&path, out)?;
-        } else if path.extension().is_some_and(|e| e == "glt") {
-            out.push(path);
+/// Every file below `dir` (recursively) whose extension is one of `exts`, sorted.
+pub fn files_below(dir: &Path, exts: &[&str]) -> Result<Vec<PathBuf>, String> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        let entries =
+            std::fs::read_dir(&d).map_err(|e| format!("{}: cannot list: {e}", d.display()))?;
+        for entry in entries {
+            let path = entry.map_err(|e| format!("{}: {e}", d.display()))?.path();
+            if path.is_dir() {
+                stack.push(path);
+            } else if path
+                .extension()
+                .is_some_and(|e| exts.iter().any(|x| e == *x))
+            {
+                out.push(path);
+            }
         }
     }
-    Ok(())
+    out.sort();
+    Ok(out)
 }
 
 #[cfg(test)]

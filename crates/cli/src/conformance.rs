@@ -207,21 +207,7 @@ pub fn write_golden(golden_dir: &Path, name: &str, r: &Rendered) -> Result<(), S
 
 /// Golden files below `golden_dir` that belong to no case.
 pub fn stale_goldens(golden_dir: &Path, cases: &[Case]) -> Vec<PathBuf> {
-    let mut files = Vec::new();
-    let mut stack = vec![golden_dir.to_path_buf()];
-    while let Some(dir) = stack.pop() {
-        let Ok(entries) = std::fs::read_dir(&dir) else {
-            continue;
-        };
-        for e in entries.flatten() {
-            let p = e.path();
-            if p.is_dir() {
-                stack.push(p);
-            } else if p.extension().is_some_and(|x| x == "png" || x == "txt") {
-                files.push(p);
-            }
-        }
-    }
+    let mut files = crate::case::files_below(golden_dir, &["png", "txt"]).unwrap_or_default();
     let wanted: std::collections::HashSet<PathBuf> = cases
         .iter()
         .flat_map(|c| {
@@ -230,7 +216,6 @@ pub fn stale_goldens(golden_dir: &Path, cases: &[Case]) -> Vec<PathBuf> {
         })
         .collect();
     files.retain(|f| !wanted.contains(f));
-    files.sort();
     files
 }
 

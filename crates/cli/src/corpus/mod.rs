@@ -295,29 +295,18 @@ fn case_path(dir: &Path, name: &str) -> PathBuf {
 /// Generated-area `.glt` files below `dir` that the generator no longer writes.
 fn stale(dir: &Path, cases: &[GenCase]) -> Vec<PathBuf> {
     let wanted: HashSet<PathBuf> = cases.iter().map(|c| case_path(dir, &c.name)).collect();
-    let mut out = Vec::new();
-    let Ok(areas) = std::fs::read_dir(dir) else {
-        return out;
-    };
-    for area in areas.flatten() {
-        let name = area.file_name().to_string_lossy().to_string();
-        if HAND_WRITTEN_AREAS.contains(&name.as_str()) || !area.path().is_dir() {
-            continue;
-        }
-        let mut stack = vec![area.path()];
-        while let Some(d) = stack.pop() {
-            for e in std::fs::read_dir(&d).into_iter().flatten().flatten() {
-                let p = e.path();
-                if p.is_dir() {
-                    stack.push(p);
-                } else if p.extension().is_some_and(|x| x == "glt") && !wanted.contains(&p) {
-                    out.push(p);
-                }
-            }
-        }
-    }
-    out.sort();
-    out
+    let mut files = crate::case::files_below(dir, &["glt"]).unwrap_or_default();
+    files.retain(|p| {
+        let mut parts = p.strip_prefix(dir).unwrap_or(p).components();
+        let area = parts
+            .next()
+            .map(|c| c.as_os_str().to_string_lossy().to_string());
+        let in_area = parts.next().is_some();
+        in_area
+            && !area.is_some_and(|a| HAND_WRITTEN_AREAS.contains(&a.as_str()))
+            && !wanted.contains(p)
+    });
+    files
 }
 
 /// Writes every generated case below `dir` (files whose text is unchanged are left
