@@ -1,0 +1,622 @@
+//! `minigl bench`: times minigl's pipeline against Mesa on fixed workloads and reports
+//! each renderer's speed and its error against llvmpipe and against minigl's
+//! double-precision reference profile.
+//!
+//! Workloads (the same GL calls on every renderer, generic over [`Gl`]):
+//! - W1: the lecture cube (`examples/scenes/cube.scn`, Gouraud, GL lighting), 256².
+//! - W2: a lit sphere of 19 800 small triangles (one directional light, specular), 512².
+//! - W3: 32 full-screen lit quads one behind the other (`GL_LEQUAL`), 1024²: fill rate.
+//! - W4: 200 000 tiny unlit triangles under `glOrtho`, 1024²: per-triangle cost.
+//! - W5: the lecture pyramid in `phong` mode (per-pixel lighting, a minigl extension:
+//!   minigl only), 256².
+//! - W3u: W3's geometry unlit and without depth test ("model only what a scene requires").
+//!
+//! Each time is the median of several frames after one warm-up frame. Renderers:
+//! minigl in each profile (threads 1, and 2 for `exact`), llvmpipe with
+//! `LP_NUM_THREADS=0` (on the calling thread) and with its default threads (EGL), and
+//! softpipe (OSMesa). Mesa is optional: without it only minigl rows are printed.
+
+use minigl::gl::*;
+use minigl::lecture::{render, Lighting, Mode, RenderOptions, Scene};
+use minigl::{Context, Gl, Profile};
+use minigl_mesa::{Backend, Driver, MesaContext, MesaOptions};
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Instant;
+
+/// Arguments of `minigl bench`.
+#[derive(clap::Args, Clone, Debug)]
+pub struct BenchArgs {
+    /// Print one JSON array instead of the table.
+    #[arg(long)]
+    pub json: bool,
+    /// Only these minigl profiles (default: all).
+    #[arg(long, value_name = "exact|fast|reference")]
+    pub profile: Vec<String>,
+    /// Timed frames per renderer and workload (after one warm-up frame).
+    #[arg(long, default_value_t = 5)]
+    pub frames: usize,
+    /// Only workloads whose name contains this text (W1 .. W5, W3u).
+    #[arg(long, value_name = "TEXT")]
+    pub filter: Option<String>,
+    /// minigl only: do not run Mesa.
+    #[arg(long)]
+    pub no_mesa: bool,
+    /// Skip softpipe (slow).
+    #[arg(long)]
+    pub no_softpipe: bool,
+    /// Folder for a speed-versus-error report (a CSV of the rows).
+    #[arg(long, value_name = "DIR")]
+    pub report: Option<PathBuf>,
+}
+
+/// The fixed workloads.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Workload {
+    /// Lecture cube, 256².
+    W1,
+    /// Lit sphere, 512².
+    W2,
+    /// Full-screen lit quads, 1024².
+    W3,
+    /// W3 unlit, no depth test.
+    W3u,
+    /// Tiny triangles, 1024².
+    W4,
+    /// Lecture pyramid, phong, 256² (minigl only).
+    W5,
+}
+
+impl Workload {
+    /// Every workload, in report order.
+    pub const ALL: [Workload; 6] = [
+        Workload::W1,
+        Workload::W2,
+        Workload::W3,
+        Workload::W3u,
+        Workload::W4,
+        Workload::W5,
+    ];
+
+    /// Short name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Workload::W1 => "W1",
+            Workload::W2 => "W2",
+            Workload::W3 => "W3",
+            Workload::W3u => "W3u",
+            Workload::W4 => "W4",
+            Workload::W5 => "W5",
+        }
+    }
+
+    /// Framebuffer size (square).
+    pub fn size(self) -> u32 {
+        match self {
+            Workload::W1 | Workload::W5 => 256,
+            Workload::W2 => 512,
+            Workload::W3 | Workload::W3u | Workload::W4 => 1024,
+        }
+    }
+
+    /// The throughput unit and how many of it one frame has.
+    pub fn units(self) -> (&'static str, f64) {
+        match self {
+            Workload::W1 | Workload::W5 => ("Mpix/s", f64::from(self.size() * self.size())),
+            Workload::W2 => ("Mtri/s", sphere(SPHERE_N, SPHERE_N).len() as f64 / 3.0),
+            Workload::W3 | Workload::W3u => ("Mpix/s", 32.0 * f64::from(self.size() * self.size())),
+            Workload::W4 => ("Mtri/s", W4_TRIANGLES as f64),
+        }
+    }
+
+    /// Whether Mesa can draw it (W5 uses minigl's `GL_PHONG_WIN`).
+    pub fn on_mesa(self) -> bool {
+        self != Workload::W5
+    }
+}
+
+const SPHERE_N: usize = 100;
+const W4_TRIANGLES: usize = 200_000;
+
+/// Pre-built geometry of the workloads.
+pub struct Data {
+    sphere: Vec<[f32; 3]>,
+    tris: Vec<[f32; 7]>,
+    cube: Option<Scene>,
+    pyramid: Option<Scene>,
+}
+
+impl Data {
+    /// Builds the geometry; the lecture scenes are read from `examples/scenes`.
+    pub fn new() -> Data {
+        let mut seed = 12345u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((seed >> 33) as f32) / (1u64 << 31) as f32
+        };
+        let tris = (0..W4_TRIANGLES)
+            .map(|_| {
+                let (x, y) = (rnd() * 1018.0, rnd() * 1018.0);
+                [
+                    x,
+                    y,
+                    2.0 + rnd() * 4.0,
+                    rnd() * 2.0,
+                    rnd() * 2.0,
+                    2.0 + rnd() * 4.0,
+                    rnd() * 0.9,
+                ]
+            })
+            .collect();
+        let scenes = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/scenes");
+        Data {
+            sphere: sphere(SPHERE_N, SPHERE_N),
+            tris,
+            cube: Scene::load(scenes.join("cube.scn")).ok(),
+            pyramid: Scene::load(scenes.join("pyramid.scn")).ok(),
+        }
+    }
+
+    /// Whether the workload's inputs are present.
+    pub fn has(&self, w: Workload) -> bool {
+        match w {
+            Workload::W1 => self.cube.is_some(),
+            Workload::W5 => self.pyramid.is_some(),
+            _ => true,
+        }
+    }
+}
+
+impl Default for Data {
+    fn default() -> Data {
+        Data::new()
+    }
+}
+
+/// Unit-sphere triangles (positions = normals), `stacks` × `slices`.
+fn sphere(slices: usize, stacks: usize) -> Vec<[f32; 3]> {
+    let p = |i: usize, j: usize| {
+        let th = std::f32::consts::PI * i as f32 / stacks as f32;
+        let ph = 2.0 * std::f32::consts::PI * j as f32 / slices as f32;
+        [th.sin() * ph.cos(), th.sin() * ph.sin(), th.cos()]
+    };
+    let mut v = vec![];
+    for i in 0..stacks {
+        for j in 0..slices {
+            let (a, b, c, d) = (p(i, j), p(i + 1, j), p(i + 1, j + 1), p(i, j + 1));
+            if i != stacks - 1 {
+                v.extend([a, b, c]);
+            }
+            if i != 0 {
+                v.extend([a, c, d]);
+            }
+        }
+    }
+    v
+}
+
+/// Draws one frame of `w` on `gl`.
+pub fn draw<G: Gl>(w: Workload, data: &Data, gl: &mut G) {
+    let n = w.size() as GLsizei;
+    match w {
+        Workload::W1 | Workload::W5 => {
+            let (scene, mode) = match w {
+                Workload::W1 => (&data.cube, Mode::Gouraud),
+                _ => (&data.pyramid, Mode::Phong),
+            };
+            if let Some(scene) = scene {
+                let opts = RenderOptions {
+                    mode,
+                    lighting: Lighting::Gl,
+                    width: w.size(),
+                    height: w.size(),
+                    ..Default::default()
+                };
+                // Validated scenes from the repository; an error would only skip the frame.
+                let _ = render(scene, &opts, gl);
+            }
+        }
+        Workload::W2 => {
+            gl.viewport(0, 0, n, n);
+            gl.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            gl.enable(GL_DEPTH_TEST);
+            gl.enable(GL_LIGHTING);
+            gl.enable(GL_LIGHT0);
+            gl.lightfv(GL_LIGHT0, GL_POSITION, &[1.0, 1.0, 1.0, 0.0]);
+            gl.materialfv(GL_FRONT, GL_SPECULAR, &[1.0; 4]);
+            gl.materialf(GL_FRONT, GL_SHININESS, 30.0);
+            gl.matrix_mode(GL_PROJECTION);
+            gl.load_identity();
+            gl.frustum(-1.0, 1.0, -1.0, 1.0, 2.0, 10.0);
+            gl.matrix_mode(GL_MODELVIEW);
+            gl.load_identity();
+            gl.translatef(0.0, 0.0, -3.0);
+            gl.begin(GL_TRIANGLES);
+            for p in &data.sphere {
+                gl.normal3f(p[0], p[1], p[2]);
+                gl.vertex3f(p[0], p[1], p[2]);
+            }
+            gl.end();
+        }
+        Workload::W3 | Workload::W3u => {
+            let lit = w == Workload::W3;
+            gl.viewport(0, 0, n, n);
+            gl.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            if lit {
+                gl.enable(GL_DEPTH_TEST);
+                gl.depth_func(GL_LEQUAL);
+                gl.enable(GL_LIGHTING);
+                gl.enable(GL_LIGHT0);
+                gl.lightfv(GL_LIGHT0, GL_POSITION, &[0.3, 0.2, 1.0, 0.0]);
+            }
+            gl.matrix_mode(GL_PROJECTION);
+            gl.load_identity();
+            gl.matrix_mode(GL_MODELVIEW);
+            gl.load_identity();
+            for i in 0..32 {
+                let z = 0.9 - i as f32 * 0.05;
+                gl.begin(GL_QUADS);
+                let corners = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)];
+                for (k, (x, y)) in corners.into_iter().enumerate() {
+                    if lit {
+                        gl.normal3f(x * 0.5, y * 0.5, 1.0);
+                    } else {
+                        gl.color3f(0.2 + 0.2 * k as f32, 0.5, (i % 8) as f32 / 8.0);
+                    }
+                    gl.vertex3f(x, y, z);
+                }
+                gl.end();
+            }
+        }
+        Workload::W4 => {
+            gl.viewport(0, 0, n, n);
+            gl.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            gl.enable(GL_DEPTH_TEST);
+            gl.disable(GL_LIGHTING);
+            gl.matrix_mode(GL_PROJECTION);
+            gl.load_identity();
+            gl.ortho(0.0, 1024.0, 0.0, 1024.0, -1.0, 1.0);
+            gl.matrix_mode(GL_MODELVIEW);
+            gl.load_identity();
+            gl.begin(GL_TRIANGLES);
+            for t in &data.tris {
+                gl.color3f(t[6], 1.0 - t[6], 0.5);
+                gl.vertex3f(t[0], t[1], t[6]);
+                gl.vertex3f(t[0] + t[2], t[1] + t[3], t[6]);
+                gl.vertex3f(t[0] + t[4], t[1] + t[5], t[6]);
+            }
+            gl.end();
+        }
+    }
+    gl.finish();
+}
+
+/// Median milliseconds per frame of `frames` frames after one warm-up frame.
+pub fn time_frames(frames: usize, mut frame: impl FnMut()) -> f64 {
+    frame();
+    let mut t: Vec<f64> = (0..frames.max(1))
+        .map(|_| {
+            let start = Instant::now();
+            frame();
+            start.elapsed().as_secs_f64() * 1e3
+        })
+        .collect();
+    t.sort_by(f64::total_cmp);
+    t[t.len() / 2]
+}
+
+/// Differences between two RGBA8 images of the same size.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Diff {
+    /// Largest channel difference.
+    pub max: u8,
+    /// Mean channel difference over all RGB channels.
+    pub mean: f64,
+    /// Pixels with a channel differing by more than 2.
+    pub over2: usize,
+}
+
+/// Compares two RGBA8 images (RGB channels; alpha is not part of the picture).
+pub fn diff(a: &[u8], b: &[u8]) -> Option<Diff> {
+    if a.len() != b.len() || a.is_empty() {
+        return None;
+    }
+    let mut d = Diff::default();
+    let mut sum = 0u64;
+    for (p, q) in a.chunks_exact(4).zip(b.chunks_exact(4)) {
+        let m = (0..3).map(|i| p[i].abs_diff(q[i])).max().unwrap_or(0);
+        sum += (0..3).map(|i| u64::from(p[i].abs_diff(q[i]))).sum::<u64>();
+        d.max = d.max.max(m);
+        d.over2 += usize::from(m > 2);
+    }
+    d.mean = sum as f64 / (a.len() / 4 * 3) as f64;
+    Some(d)
+}
+
+/// One measured renderer on one workload.
+#[derive(Clone, Debug)]
+pub struct Row {
+    /// Workload name.
+    pub workload: &'static str,
+    /// `minigl`, `llvmpipe` or `softpipe`.
+    pub renderer: &'static str,
+    /// minigl's profile; `-` for Mesa.
+    pub profile: String,
+    /// minigl threads, or llvmpipe's `LP_NUM_THREADS` (0: on the calling thread).
+    pub threads: usize,
+    /// Median milliseconds per frame.
+    pub ms_per_frame: f64,
+    /// Throughput unit and value.
+    pub rate: (&'static str, f64),
+    /// Against llvmpipe with `LP_NUM_THREADS=0`.
+    pub vs_llvmpipe: Option<Diff>,
+    /// Against minigl's reference profile.
+    pub vs_reference: Option<Diff>,
+    /// Time relative to llvmpipe `LP_NUM_THREADS=0`.
+    pub ratio: Option<f64>,
+}
+
+fn minigl_frame(
+    w: Workload,
+    data: &Data,
+    profile: Profile,
+    threads: usize,
+    frames: usize,
+) -> (f64, Vec<u8>) {
+    let Ok(mut ctx) = Context::with_profile(w.size(), w.size(), profile) else {
+        return (f64::NAN, Vec::new());
+    };
+    ctx.set_threads(threads);
+    let ms = time_frames(frames, || draw(w, data, &mut ctx));
+    (ms, ctx.color_buffer().to_vec())
+}
+
+fn mesa_frame(
+    w: Workload,
+    data: &Data,
+    opts: MesaOptions,
+    frames: usize,
+) -> Result<(f64, Vec<u8>), String> {
+    let mut ctx = MesaContext::new(opts).map_err(|e| e.to_string())?;
+    let ms = time_frames(frames, || draw(w, data, &mut ctx));
+    Ok((ms, ctx.read_color()))
+}
+
+/// Runs every selected renderer on every selected workload.
+pub fn measure(args: &BenchArgs, mut note: impl FnMut(String)) -> Result<Vec<Row>, String> {
+    let profiles: Vec<Profile> = if args.profile.is_empty() {
+        Profile::ALL.to_vec()
+    } else {
+        args.profile
+            .iter()
+            .map(|p| p.parse::<Profile>().map_err(|e| e.to_string()))
+            .collect::<Result<_, _>>()?
+    };
+    let data = Data::new();
+    let mut rows = Vec::new();
+    for w in Workload::ALL {
+        if args
+            .filter
+            .as_ref()
+            .is_some_and(|f| !w.name().contains(f.as_str()))
+        {
+            continue;
+        }
+        if !data.has(w) {
+            note(format!(
+                "{}: scene files not found under examples/scenes; skipped",
+                w.name()
+            ));
+            continue;
+        }
+        let (unit, units) = w.units();
+        let rate = |ms: f64| (unit, units / (ms * 1e3));
+        let (_, reference) = minigl_frame(w, &data, Profile::Reference, 1, 0);
+        let mut llvm: Option<(f64, Vec<u8>)> = None;
+        let mut mesa_rows = Vec::new();
+        if w.on_mesa() && !args.no_mesa {
+            let size = w.size();
+            let mut settings = vec![
+                ("llvmpipe", Backend::Egl, Driver::Llvmpipe, Some(0)),
+                ("llvmpipe", Backend::Egl, Driver::Llvmpipe, None),
+            ];
+            if !args.no_softpipe {
+                settings.push(("softpipe", Backend::OsMesa, Driver::Softpipe, None));
+            }
+            for (name, backend, driver, threads) in settings {
+                let mut opts = MesaOptions::new(backend, driver, size, size);
+                opts.lp_num_threads = threads;
+                let frames = if driver == Driver::Softpipe {
+                    args.frames.min(3)
+                } else {
+                    args.frames
+                };
+                match mesa_frame(w, &data, opts, frames) {
+                    Ok((ms, img)) => {
+                        let default_threads = std::thread::available_parallelism()
+                            .map(|n| n.get())
+                            .unwrap_or(1);
+                        let t = match (driver, threads) {
+                            (Driver::Softpipe, _) => 1,
+                            (_, Some(n)) => n as usize,
+                            (_, None) => default_threads,
+                        };
+                        if threads == Some(0) {
+                            llvm = Some((ms, img.clone()));
+                        }
+                        mesa_rows.push((name, t, ms, img));
+                    }
+                    Err(e) => note(format!("{}: {name} unavailable: {e}", w.name())),
+                }
+            }
+        }
+        let row = |renderer, profile: String, threads, ms: f64, img: &[u8]| Row {
+            workload: w.name(),
+            renderer,
+            profile,
+            threads,
+            ms_per_frame: ms,
+            rate: rate(ms),
+            vs_llvmpipe: llvm.as_ref().and_then(|(_, l)| diff(img, l)),
+            vs_reference: diff(img, &reference),
+            ratio: llvm.as_ref().map(|(l, _)| ms / l),
+        };
+        for &p in &profiles {
+            let thread_counts: &[usize] = if p == Profile::Exact { &[1, 2] } else { &[1] };
+            for &t in thread_counts {
+                let (ms, img) = minigl_frame(w, &data, p, t, args.frames);
+                rows.push(row("minigl", p.name().to_string(), t, ms, &img));
+            }
+        }
+        for (name, t, ms, img) in &mesa_rows {
+            rows.push(row(name, "-".to_string(), *t, *ms, img));
+        }
+    }
+    Ok(rows)
+}
+
+fn json_num(v: Option<f64>) -> String {
+    match v {
+        Some(v) if v.is_finite() => format!("{v:.4}"),
+        _ => "null".to_string(),
+    }
+}
+
+/// The rows as one JSON array.
+pub fn to_json(rows: &[Row]) -> String {
+    let objs: Vec<String> = rows
+        .iter()
+        .map(|r| {
+            format!(
+                "{{\"workload\":\"{}\",\"renderer\":\"{}\",\"profile\":\"{}\",\"threads\":{},\"ms_per_frame\":{},\"max_diff\":{},\"mean_diff\":{}}}",
+                r.workload,
+                r.renderer,
+                r.profile,
+                r.threads,
+                json_num(Some(r.ms_per_frame)),
+                r.vs_llvmpipe.map_or("null".to_string(), |d| d.max.to_string()),
+                json_num(r.vs_llvmpipe.map(|d| d.mean)),
+            )
+        })
+        .collect();
+    format!("[{}]", objs.join(",\n "))
+}
+
+/// The rows as a table.
+pub fn to_table(rows: &[Row]) -> String {
+    let fmt_diff = |d: Option<Diff>| {
+        d.map_or("-".to_string(), |d| {
+            format!("{}/{:.3}/{}", d.max, d.mean, d.over2)
+        })
+    };
+    let mut s = format!(
+        "{:<5} {:<9} {:<9} {:>3} {:>10} {:>13} {:>8} {:>18} {:>18}\n",
+        "work",
+        "renderer",
+        "profile",
+        "thr",
+        "ms/frame",
+        "rate",
+        "×llvm0",
+        "vs llvmpipe",
+        "vs reference"
+    );
+    s.push_str(&format!("{:>80}\n", "(max/mean/px>2)"));
+    for r in rows {
+        s.push_str(&format!(
+            "{:<5} {:<9} {:<9} {:>3} {:>10.2} {:>6.1} {:<6} {:>8} {:>18} {:>18}\n",
+            r.workload,
+            r.renderer,
+            r.profile,
+            r.threads,
+            r.ms_per_frame,
+            r.rate.1,
+            r.rate.0,
+            r.ratio.map_or("-".to_string(), |x| format!("{x:.3}")),
+            fmt_diff(r.vs_llvmpipe),
+            fmt_diff(r.vs_reference),
+        ));
+    }
+    s
+}
+
+/// `minigl bench`.
+pub fn run_bench(args: &BenchArgs) -> Result<ExitCode, String> {
+    let rows = measure(args, |n| eprintln!("minigl bench: {n}"))?;
+    if args.json {
+        println!("{}", to_json(&rows));
+    } else {
+        print!("{}", to_table(&rows));
+    }
+    if let Some(dir) = &args.report {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        let mut csv =
+            String::from("workload,renderer,profile,threads,ms_per_frame,max_diff,mean_diff\n");
+        for r in &rows {
+            csv.push_str(&format!(
+                "{},{},{},{},{:.4},{},{}\n",
+                r.workload,
+                r.renderer,
+                r.profile,
+                r.threads,
+                r.ms_per_frame,
+                r.vs_llvmpipe.map_or(String::new(), |d| d.max.to_string()),
+                r.vs_llvmpipe
+                    .map_or(String::new(), |d| format!("{:.4}", d.mean)),
+            ));
+        }
+        let path = dir.join("bench.csv");
+        std::fs::write(&path, csv).map_err(|e| format!("{}: {e}", path.display()))?;
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn diff_counts_channels_and_pixels() {
+        let a = [10, 20, 30, 255, 0, 0, 0, 255];
+        let b = [12, 20, 30, 0, 0, 9, 0, 255];
+        let d = diff(&a, &b).unwrap();
+        assert_eq!(d.max, 9);
+        assert_eq!(d.over2, 1);
+        assert!((d.mean - 11.0 / 6.0).abs() < 1e-12);
+        assert!(diff(&a, &b[..4]).is_none());
+    }
+
+    #[test]
+    fn json_has_the_documented_keys() {
+        let r = Row {
+            workload: "W3",
+            renderer: "minigl",
+            profile: "exact".into(),
+            threads: 2,
+            ms_per_frame: 12.5,
+            rate: ("Mpix/s", 1.0),
+            vs_llvmpipe: Some(Diff {
+                max: 0,
+                mean: 0.0,
+                over2: 0,
+            }),
+            vs_reference: None,
+            ratio: None,
+        };
+        let j = to_json(&[r]);
+        for key in [
+            "workload",
+            "renderer",
+            "profile",
+            "threads",
+            "ms_per_frame",
+            "max_diff",
+            "mean_diff",
+        ] {
+            assert!(j.contains(&format!("\"{key}\":")), "{key} in {j}");
+        }
+        assert!(j.starts_with('[') && j.ends_with(']'));
+    }
+}
