@@ -1,5 +1,7 @@
 //! `minigl`: render call streams and the lecture's demos, and check minigl against Mesa.
 
+mod bench;
+
 use clap::{Parser, Subcommand, ValueEnum};
 use minigl_cli::conformance::{self, CaseResult, Reference};
 use minigl_cli::{case, corpus, demos, outln, report};
@@ -29,6 +31,8 @@ enum Command {
     GenCorpus(GenCorpusArgs),
     /// Render the lecture demos into `out/` (the default when no command is given).
     Demos(demos::DemoArgs),
+    /// Time minigl against Mesa on fixed workloads; speed and error per renderer.
+    Bench(bench::BenchArgs),
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -95,6 +99,7 @@ fn main() -> ExitCode {
         Some(Command::Render(a)) => demos::run_render(&a),
         Some(Command::Conformance(a)) => run_conformance(&a),
         Some(Command::GenCorpus(a)) => run_gen_corpus(&a),
+        Some(Command::Bench(a)) => bench::run_bench(&a),
     };
     match result {
         Ok(code) => code,
