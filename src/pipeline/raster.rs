@@ -396,7 +396,7 @@ impl<'s, 'a> Rows<'s, 'a> {
 pub const CHUNK: usize = 64;
 
 /// Box widths below which a row's span is found by stepping rather than dividing.
-const NARROW: i64 = 24;
+const NARROW: i64 = 6;
 
 /// The covered pixels `x0..=x1` of a row where `edges` (values `c` at `x0`) are all >= 0.
 #[inline]
@@ -422,19 +422,47 @@ fn row_span(edges: &[super::setup::Edge; 3], c: [i64; 3], x0: i64, x1: i64) -> (
         if s > 0 {
             // c + s k >= 0  <=>  k >= ceil(-c / s)
             if c < 0 {
-                lo = lo.max(x0 + (-c + s - 1) / s);
+                lo = lo.max(x0 + first_inside(c, s));
             }
         } else if s < 0 {
             // c - |s| k >= 0  <=>  k <= floor(c / |s|)
             if c < 0 {
                 return (1, 0);
             }
-            hi = hi.min(x0 + c / -s);
+            hi = hi.min(x0 + last_inside(c, -s));
         } else if c < 0 {
             return (1, 0);
         }
     }
     (lo, hi)
+}
+
+/// The smallest `k` with `c + s k >= 0`, for `c < 0 < s`: a double-precision quotient
+/// (within one of the exact value, as |c| < 2^53) corrected with exact integer tests,
+/// much cheaper than a 64-bit integer division.
+#[inline]
+fn first_inside(c: i64, s: i64) -> i64 {
+    let mut k = ((-c) as f64 / s as f64).ceil() as i64;
+    while c + s * k < 0 {
+        k += 1;
+    }
+    while k > 0 && c + s * (k - 1) >= 0 {
+        k -= 1;
+    }
+    k
+}
+
+/// The largest `k` with `c - t k >= 0`, for `c >= 0 < t` (as [`first_inside`]).
+#[inline]
+fn last_inside(c: i64, t: i64) -> i64 {
+    let mut k = (c as f64 / t as f64).floor() as i64;
+    while k > 0 && c - t * k < 0 {
+        k -= 1;
+    }
+    while c - t * (k + 1) >= 0 {
+        k += 1;
+    }
+    k
 }
 
 /// Depth test, blend and writes for one chunk: `z` and `src` per pixel over the stored
@@ -539,5 +567,49 @@ pub fn fill_triangle<S: Shader, D: DepthTest, B: Blend>(
             }
             x += n as i64;
         }
+    }
+}
+
+#[cfg(test)]
+mod span_tests {
+    use super::*;
+    use crate::pipeline::setup::{coverage, fixed_area, snap};
+
+    #[test]
+    fn row_spans_are_exactly_the_pixels_passing_all_edges() {
+        let mut seed = 7u64;
+        let mut rnd = |m: f32| {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 40) as f32 / (1u64 << 24) as f32 * m
+        };
+        let mut checked = 0;
+        for i in 0..3000 {
+            let size = if i % 3 == 0 { 200.0 } else { 12.0 };
+            let (bx, by) = (rnd(40.0), rnd(40.0));
+            let p = [(); 3].map(|_| (snap(bx + rnd(size)), snap(by + rnd(size))));
+            let area = fixed_area(&p);
+            if area == 0 {
+                continue;
+            }
+            let Some(cov) = coverage(p, area, [0, 0, 256, 256]) else {
+                continue;
+            };
+            for y in cov.y0..=cov.y1 {
+                let c = cov.edges.each_ref().map(|e| e.at(cov.x0, y));
+                let (lo, hi) = row_span(&cov.edges, c, cov.x0, cov.x1);
+                for x in cov.x0..=cov.x1 {
+                    let inside = cov.edges.iter().all(|e| e.at(x, y) >= 0);
+                    assert_eq!(
+                        inside,
+                        lo <= x && x <= hi,
+                        "triangle {p:?} pixel ({x}, {y}) span {lo}..={hi}"
+                    );
+                    checked += usize::from(inside);
+                }
+            }
+        }
+        assert!(checked > 100_000, "{checked} pixels checked");
     }
 }
