@@ -51,9 +51,11 @@ pub fn scale(m: &mut Mat4, x: f32, y: f32, z: f32) {
 /// The rotation matrix of `glRotate` (GL 1.5 section 2.10.2), with Mesa's exact
 /// axis-aligned special cases; `None` when the axis is shorter than 1e-4 (no rotation).
 pub fn rotation(angle: f32, x: f32, y: f32, z: f32) -> Option<Mat4> {
-    let rad = angle as f64 * std::f64::consts::PI / 180.0;
-    let s = rad.sin() as f32;
-    let c = rad.cos() as f32;
+    // As Mesa: the angle in radians is rounded to float before sinf/cosf, which
+    // decides the result for large angles (1e30 degrees).
+    let rad = (angle as f64 * std::f64::consts::PI / 180.0) as f32;
+    let s = rad.sin();
+    let c = rad.cos();
     let mut m = IDENTITY;
     let at = |row: usize, col: usize| col * 4 + row;
     let mut optimized = false;

@@ -49,21 +49,23 @@ impl Context {
                 l.spot_direction = [d[0], d[1], d[2]];
             }
             GL_SPOT_EXPONENT => {
-                if !(0.0..=128.0).contains(&p[0]) {
+                // Mesa's comparisons: a NaN is accepted (GL 1.5 section 2.1.1 leaves it
+                // unspecified), as it is by the checks below.
+                if p[0] < 0.0 || p[0] > 128.0 {
                     self.set_error(GL_INVALID_VALUE);
                     return;
                 }
                 l.spot_exponent = p[0];
             }
             GL_SPOT_CUTOFF => {
-                if !((0.0..=90.0).contains(&p[0]) || p[0] == 180.0) {
+                if (p[0] < 0.0 || p[0] > 90.0) && p[0] != 180.0 {
                     self.set_error(GL_INVALID_VALUE);
                     return;
                 }
                 l.spot_cutoff = p[0];
             }
             GL_CONSTANT_ATTENUATION | GL_LINEAR_ATTENUATION | GL_QUADRATIC_ATTENUATION => {
-                if p[0].is_nan() || p[0] < 0.0 {
+                if p[0] < 0.0 {
                     self.set_error(GL_INVALID_VALUE);
                     return;
                 }
@@ -119,7 +121,7 @@ impl Context {
             self.set_error(GL_INVALID_ENUM);
             return;
         };
-        if pname == GL_SHININESS && !(0.0..=128.0).contains(&p[0]) {
+        if pname == GL_SHININESS && (p[0] < 0.0 || p[0] > 128.0) {
             self.set_error(GL_INVALID_VALUE);
             return;
         }

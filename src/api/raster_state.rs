@@ -39,7 +39,8 @@ impl Context {
 
     pub(crate) fn point_size_impl(&mut self, size: f32) {
         self.set_state(|c| {
-            if size.is_nan() || size <= 0.0 {
+            // As Mesa: a NaN size is not <= 0 and is accepted (GL 1.5 section 2.1.1).
+            if size <= 0.0 {
                 return Err(GL_INVALID_VALUE);
             }
             c.state.point_size = size;
@@ -49,7 +50,8 @@ impl Context {
 
     pub(crate) fn line_width_impl(&mut self, width: f32) {
         self.set_state(|c| {
-            if width.is_nan() || width <= 0.0 {
+            // As Mesa: a NaN width is not <= 0 and is accepted (GL 1.5 section 2.1.1).
+            if width <= 0.0 {
                 return Err(GL_INVALID_VALUE);
             }
             c.state.line_width = width;

@@ -91,11 +91,14 @@ impl Context {
         if self.inside_begin_end() {
             return;
         }
+        // The matrix is built in float, so the arguments are checked as floats (as Mesa
+        // does): near = 1 and far = 1 + 1e-12 are equal once converted.
+        let [l, r, b, t, n, f] = [l, r, b, t, n, f].map(|v| v as f32);
         if n <= 0.0 || f <= 0.0 || l == r || b == t || n == f {
             self.set_error(GL_INVALID_VALUE);
             return;
         }
-        let m = math::frustum(l as f32, r as f32, b as f32, t as f32, n as f32, f as f32);
+        let m = math::frustum(l, r, b, t, n, f);
         self.mult_matrix_impl(m);
     }
 
@@ -104,11 +107,13 @@ impl Context {
         if self.inside_begin_end() {
             return;
         }
+        // Checked as the floats the matrix is built from, as Mesa does.
+        let [l, r, b, t, n, f] = [l, r, b, t, n, f].map(|v| v as f32);
         if l == r || b == t || n == f {
             self.set_error(GL_INVALID_VALUE);
             return;
         }
-        let m = math::ortho(l as f32, r as f32, b as f32, t as f32, n as f32, f as f32);
+        let m = math::ortho(l, r, b, t, n, f);
         self.mult_matrix_impl(m);
     }
 

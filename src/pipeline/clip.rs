@@ -90,12 +90,19 @@ fn lerp(a: &Vertex, b: &Vertex, t: f32) -> Vertex {
     r
 }
 
-/// The point where the segment `out`–`inn` meets plane `p`, interpolated from `out`.
+/// The point where the segment `out`–`inn` meets plane `p`, interpolated from the
+/// endpoint nearer the plane (from `inn` on a tie), as Mesa's clipper does: from a
+/// vertex 1e30 away, `t` rounds to 1 and the new vertex would land on the other
+/// endpoint. The choice depends only on the edge and the plane, never on the
+/// direction the edge is walked, so shared edges still get identical new vertices.
 fn intersect(planes: &ClipPlanes, p: usize, out: &Vertex, inn: &Vertex) -> Vertex {
     let d_out = planes.distance(out, p);
     let d_in = planes.distance(inn, p);
-    let t = d_out / (d_out - d_in);
-    lerp(out, inn, t)
+    if -d_out < d_in {
+        lerp(out, inn, d_out / (d_out - d_in))
+    } else {
+        lerp(inn, out, d_in / (d_in - d_out))
+    }
 }
 
 /// Clips a convex polygon (with per-edge boundary flags; edge i joins vertex i and i+1)

@@ -27,9 +27,14 @@ pub fn normalize(v: V3) -> V3 {
     if len2 > 0.0 && len2.is_finite() {
         let inv = 1.0 / len2.sqrt();
         [v[0] * inv, v[1] * inv, v[2] * inv]
-    } else if len2.is_infinite() {
-        // Scale down before normalizing a very long vector (1e30-long normals).
+    } else if len2.is_infinite() || (len2 == 0.0 && v != [0.0; 3]) {
+        // Scale before normalizing a vector whose squared length overflows (1e30-long
+        // normals) or underflows (1e-30-long ones): GL 1.5 section 2.11.3 asks for the
+        // unit vector, which exists for every non-zero finite vector.
         let m = v[0].abs().max(v[1].abs()).max(v[2].abs());
+        if !m.is_finite() {
+            return [0.0; 3];
+        }
         normalize([v[0] / m, v[1] / m, v[2] / m])
     } else {
         [0.0; 3]

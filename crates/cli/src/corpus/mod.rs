@@ -9,6 +9,7 @@ use std::collections::HashSet;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+mod extreme;
 mod lighting;
 mod primitives;
 mod raster;
@@ -284,6 +285,7 @@ pub fn generate(seed: u64) -> Vec<GenCase> {
     all.extend(raster::cases(seed));
     all.extend(lighting::cases());
     all.extend(state::cases());
+    all.extend(extreme::cases());
     all
 }
 
