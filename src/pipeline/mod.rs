@@ -179,7 +179,7 @@ fn run<D: DepthTest, B: Blend + Send>(
     mode: GLenum,
     verts: &[Vertex],
 ) {
-    let prims = assemble(mode, verts.len());
+    let prims = assemble(mode, verts.len(), ds.quad_split(verts));
     let threads = ds.threads.max(1);
     let parallel = threads > 1
         && prims.points.is_empty()

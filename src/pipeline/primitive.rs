@@ -4,8 +4,13 @@
 //!
 //! Where GL leaves a choice, Mesa llvmpipe's is followed (measured, see
 //! `shared/spec/mesa-notes.md`): `GL_POLYGON` is a fan from v0 with v0 provoking
-//! (Table 2.12 lets the polygon's provoking vertex be any vertex); quads split along
-//! their p0–p2 diagonal (section 2.6.1 leaves the split to the implementation).
+//! (Table 2.12 lets the polygon's provoking vertex be any vertex). Section 2.6.1 leaves
+//! the split of a quad to the implementation: llvmpipe draws a quad along its p0–p2
+//! diagonal when the primitive goes straight to its rasterizer, and along p1–p3 when
+//! Mesa's draw module runs its primitive pipeline for it — when any vertex of the
+//! primitive needs clipping, or for unfilled polygon modes, point/line polygon offset
+//! and two-sided lighting (`draw_need_pipeline`). minigl chooses the same way
+//! ([`QuadSplit`]); quad strips take p0–p2 on both paths.
 
 use crate::gl::*;
 
@@ -32,23 +37,54 @@ pub struct Assembled {
     pub tris: Vec<Tri>,
 }
 
-/// A quad p0 p1 p2 p3 (polygon order) as two triangles split along p0–p2, with `pv` provoking.
-fn quad(out: &mut Vec<Tri>, p: [usize; 4], pv: usize) {
-    out.push(Tri {
-        v: [p[0], p[1], p[2]],
-        provoking: pv,
-        edges: [true, true, false],
-    });
-    out.push(Tri {
-        v: [p[0], p[2], p[3]],
-        provoking: pv,
-        edges: [false, true, true],
-    });
+/// Which diagonal a `GL_QUADS` quad p0 p1 p2 p3 is split along.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum QuadSplit {
+    /// Triangles p0 p1 p2 and p0 p2 p3 (llvmpipe's rasterizer path).
+    P0P2,
+    /// Triangles p0 p1 p3 and p1 p2 p3 (Mesa's draw pipeline).
+    P1P3,
 }
 
-/// Breaks `n` vertices of primitive `mode` into points, lines or triangles.
-/// Incomplete trailing primitives are dropped (GL 1.5 section 2.6.1).
-pub fn assemble(mode: GLenum, n: usize) -> Assembled {
+/// A quad p0 p1 p2 p3 (polygon order) as two triangles, with `pv` provoking.
+fn quad(out: &mut Vec<Tri>, p: [usize; 4], pv: usize, split: QuadSplit) {
+    let (a, b) = match split {
+        QuadSplit::P0P2 => (
+            ([p[0], p[1], p[2]], [true, true, false]),
+            ([p[0], p[2], p[3]], [false, true, true]),
+        ),
+        QuadSplit::P1P3 => (
+            ([p[0], p[1], p[3]], [true, false, true]),
+            ([p[1], p[2], p[3]], [true, true, false]),
+        ),
+    };
+    for (v, edges) in [a, b] {
+        out.push(Tri {
+            v,
+            provoking: pv,
+            edges,
+        });
+    }
+}
+
+impl super::DrawState {
+    /// The quad split Mesa llvmpipe uses for a `GL_QUADS` primitive of `verts` in this state.
+    pub fn quad_split(&self, verts: &[super::vertex::Vertex]) -> QuadSplit {
+        let pipeline = self.fill != [super::FillMode::Fill; 2]
+            || self.offset[1].is_some()
+            || self.offset[2].is_some()
+            || self.two_side;
+        if pipeline || verts.iter().any(|v| self.planes.outcode(v) != 0) {
+            QuadSplit::P1P3
+        } else {
+            QuadSplit::P0P2
+        }
+    }
+}
+
+/// Breaks `n` vertices of primitive `mode` into points, lines or triangles, quads split
+/// as `split` says. Incomplete trailing primitives are dropped (GL 1.5 section 2.6.1).
+pub fn assemble(mode: GLenum, n: usize, split: QuadSplit) -> Assembled {
     let mut a = Assembled::default();
     match mode {
         GL_POINTS => a.points = (0..n).collect(),
@@ -96,13 +132,18 @@ pub fn assemble(mode: GLenum, n: usize) -> Assembled {
         GL_QUADS => {
             for q in 0..n / 4 {
                 let b = 4 * q;
-                quad(&mut a.tris, [b, b + 1, b + 2, b + 3], b + 3);
+                quad(&mut a.tris, [b, b + 1, b + 2, b + 3], b + 3, split);
             }
         }
         GL_QUAD_STRIP => {
             for q in 0..n.saturating_sub(2) / 2 {
                 let b = 2 * q;
-                quad(&mut a.tris, [b, b + 1, b + 3, b + 2], b + 3);
+                quad(
+                    &mut a.tris,
+                    [b, b + 1, b + 3, b + 2],
+                    b + 3,
+                    QuadSplit::P0P2,
+                );
             }
         }
         GL_POLYGON if n >= 3 => {
@@ -125,60 +166,70 @@ mod tests {
 
     #[test]
     fn provoking_vertices_follow_mesa() {
-        let t = assemble(GL_TRIANGLES, 7);
+        let t = assemble(GL_TRIANGLES, 7, QuadSplit::P0P2);
         assert_eq!(
             t.tris.iter().map(|t| t.provoking).collect::<Vec<_>>(),
             [2, 5]
         );
-        let s = assemble(GL_TRIANGLE_STRIP, 5);
+        let s = assemble(GL_TRIANGLE_STRIP, 5, QuadSplit::P0P2);
         assert_eq!(
             s.tris.iter().map(|t| t.provoking).collect::<Vec<_>>(),
             [2, 3, 4]
         );
-        let f = assemble(GL_TRIANGLE_FAN, 5);
+        let f = assemble(GL_TRIANGLE_FAN, 5, QuadSplit::P0P2);
         assert_eq!(
             f.tris.iter().map(|t| t.provoking).collect::<Vec<_>>(),
             [2, 3, 4]
         );
-        let q = assemble(GL_QUADS, 8);
+        let q = assemble(GL_QUADS, 8, QuadSplit::P0P2);
         assert_eq!(
             q.tris.iter().map(|t| t.provoking).collect::<Vec<_>>(),
             [3, 3, 7, 7]
         );
-        let qs = assemble(GL_QUAD_STRIP, 6);
+        let qs = assemble(GL_QUAD_STRIP, 6, QuadSplit::P0P2);
         assert_eq!(
             qs.tris.iter().map(|t| t.provoking).collect::<Vec<_>>(),
             [3, 3, 5, 5]
         );
-        let p = assemble(GL_POLYGON, 5);
+        let p = assemble(GL_POLYGON, 5, QuadSplit::P0P2);
         assert!(p.tris.iter().all(|t| t.provoking == 0));
         assert_eq!(
-            assemble(GL_LINE_LOOP, 3).lines,
+            assemble(GL_LINE_LOOP, 3, QuadSplit::P0P2).lines,
             vec![(0, 1, 1), (1, 2, 2), (2, 0, 0)]
         );
     }
 
     #[test]
     fn polygon_edge_flags_mark_only_the_boundary() {
-        let p = assemble(GL_POLYGON, 5);
+        let p = assemble(GL_POLYGON, 5, QuadSplit::P0P2);
         let boundary: usize = p
             .tris
             .iter()
             .map(|t| t.edges.iter().filter(|e| **e).count())
             .sum();
         assert_eq!(boundary, 5);
-        let q = assemble(GL_QUADS, 4);
+        let q = assemble(GL_QUADS, 4, QuadSplit::P0P2);
         assert_eq!(q.tris[0].v, [0, 1, 2]);
         assert_eq!(q.tris[1].v, [0, 2, 3]);
+        let q = assemble(GL_QUADS, 4, QuadSplit::P1P3);
+        assert_eq!(q.tris[0].v, [0, 1, 3]);
+        assert_eq!(q.tris[1].v, [1, 2, 3]);
+        let boundary: usize = q
+            .tris
+            .iter()
+            .map(|t| t.edges.iter().filter(|e| **e).count())
+            .sum();
+        assert_eq!(boundary, 4);
+        assert!(q.tris.iter().all(|t| t.provoking == 3));
     }
 
     #[test]
     fn strips_keep_winding_and_incomplete_primitives_drop() {
-        let s = assemble(GL_TRIANGLE_STRIP, 4);
+        let s = assemble(GL_TRIANGLE_STRIP, 4, QuadSplit::P0P2);
         assert_eq!(s.tris[1].v, [2, 1, 3]);
-        assert!(assemble(GL_TRIANGLES, 2).tris.is_empty());
-        assert!(assemble(GL_QUADS, 7).tris.len() == 2);
-        assert!(assemble(GL_POLYGON, 2).tris.is_empty());
-        assert!(assemble(GL_LINES, 1).lines.is_empty());
+        assert!(assemble(GL_TRIANGLES, 2, QuadSplit::P0P2).tris.is_empty());
+        assert!(assemble(GL_QUADS, 7, QuadSplit::P0P2).tris.len() == 2);
+        assert!(assemble(GL_POLYGON, 2, QuadSplit::P0P2).tris.is_empty());
+        assert!(assemble(GL_LINES, 1, QuadSplit::P0P2).lines.is_empty());
     }
 }
