@@ -428,11 +428,20 @@ pub fn draw_point<D: DepthTest, B: Blend>(
     if !finite(v) {
         return;
     }
-    let s = size.round().max(1.0);
-    let half = s / 2.0;
-    let x0 = ((v.pos[0] - half) - 0.5).ceil() as i64;
-    let y0 = ((v.pos[1] - half) - 0.5).ceil() as i64;
-    let n = s as i64;
+    // GL 1.5 section 3.3.1: the width rounds to an integer (at least 1; halves round
+    // down, as llvmpipe rounds the 8-bit fixed-point width); an odd width centres the
+    // square on the pixel containing the point, an even one on the nearest pixel corner.
+    // Width 1 is the pixel (floor(x), floor(y)).
+    let n = ((((size * 256.0).round_ties_even() as i64) + 127) >> 8).max(1);
+    let first = |c: f32| {
+        if n % 2 == 1 {
+            c.floor() as i64 - (n - 1) / 2
+        } else {
+            (c + 0.5).floor() as i64 - n / 2
+        }
+    };
+    let x0 = first(v.pos[0]);
+    let y0 = first(v.pos[1]);
     let width_px = fb.width as usize;
     for y in y0.max(rect[1])..(y0 + n).min(rect[3]) {
         for x in x0.max(rect[0])..(x0 + n).min(rect[2]) {
