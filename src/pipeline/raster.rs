@@ -105,6 +105,15 @@ impl Shader for Perspective {
                 // c * 1 == c.
                 return affine_span(&c, x0, out);
             }
+            if c.iter().all(|p| p.dx == 0.0) {
+                let x = x0 as f32;
+                return out.fill(pack_color([
+                    c[0].at(x) * w,
+                    c[1].at(x) * w,
+                    c[2].at(x) * w,
+                    c[3].at(x) * w,
+                ]));
+            }
             for (i, o) in out.iter_mut().enumerate() {
                 let x = (x0 as i32 + i as i32) as f32;
                 *o = pack_color([
@@ -131,6 +140,12 @@ impl Shader for Perspective {
 
 #[inline(always)]
 fn affine_span(c: &[RowPlane; 4], x0: i64, out: &mut [u32]) {
+    if c.iter().all(|p| p.dx == 0.0) {
+        // Colour constant along the row (equal vertex colours): `dx x` is the same zero
+        // for every x >= 0.
+        let x = x0 as f32;
+        return out.fill(pack_color([c[0].at(x), c[1].at(x), c[2].at(x), c[3].at(x)]));
+    }
     for (i, o) in out.iter_mut().enumerate() {
         let x = (x0 as i32 + i as i32) as f32;
         *o = pack_color([c[0].at(x), c[1].at(x), c[2].at(x), c[3].at(x)]);
