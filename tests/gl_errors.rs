@@ -101,7 +101,7 @@ fn invalid_enum_for_each_enum_parameter() {
         ),
         (
             "glReadPixels",
-            Box::new(|g| g.read_pixels(0, 0, 1, 1, GL_FRONT, GL_UNSIGNED_BYTE, &mut [0; 4])),
+            Box::new(|g| g.read_pixels(0, 0, 1, 1, GL_RGBA, GL_FRONT, &mut [0; 4])),
         ),
     ];
     for (name, call) in calls {
@@ -271,4 +271,27 @@ fn unmodelled_features_are_reported_not_ignored() {
     );
     assert_eq!(gl.is_enabled(GL_TEXTURE_2D), GL_TRUE as u8);
     assert_eq!(gl.get_error(), GL_NO_ERROR);
+}
+
+#[test]
+fn read_pixels_with_an_unknown_format_is_an_invalid_operation_as_on_mesa() {
+    let mut gl = ctx();
+    gl.read_pixels(0, 0, 1, 1, GL_FRONT, GL_UNSIGNED_BYTE, &mut [0; 4]);
+    assert_eq!(gl.get_error(), GL_INVALID_OPERATION);
+}
+
+#[test]
+fn normalized_integer_queries_truncate_as_mesa() {
+    let mut gl = ctx();
+    gl.color4f(0.25, 0.5, 1.0, -1.0);
+    let mut i = [0i32; 4];
+    gl.get_integerv(GL_CURRENT_COLOR, &mut i);
+    assert_eq!(i, [536870911, 1073741823, 2147483647, -2147483647]);
+    gl.normal3f(2.0, f32::NAN, -0.5);
+    gl.get_integerv(GL_CURRENT_NORMAL, &mut i);
+    assert_eq!(&i[..3], &[i32::MIN, i32::MIN, -1073741823]);
+    gl.normal3b(1, -128, 127);
+    let mut f = [0.0f32; 3];
+    gl.get_floatv(GL_CURRENT_NORMAL, &mut f);
+    assert_eq!(f, [3.0 * (1.0 / 255.0), -1.0, 1.0]);
 }

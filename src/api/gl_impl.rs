@@ -8,12 +8,13 @@ use crate::glt::pname_count;
 use crate::math::Mat4;
 use crate::Gl;
 
-/// GL 1.5 Table 2.9: signed byte, short and int to [-1, 1] (`(2c + 1) / (2^b - 1)`).
+/// GL 1.5 Table 2.9: signed byte, short and int to [-1, 1] (`(2c + 1) / (2^b - 1)`),
+/// multiplied by the reciprocal in single precision as Mesa's conversion macros do.
 fn byte_to_float(b: i8) -> f32 {
-    (2.0 * f32::from(b) + 1.0) / 255.0
+    (2.0 * f32::from(b) + 1.0) * (1.0 / 255.0)
 }
 fn short_to_float(s: i16) -> f32 {
-    (2.0 * f32::from(s) + 1.0) / 65535.0
+    (2.0 * f32::from(s) + 1.0) * (1.0 / 65535.0)
 }
 fn int_to_float(i: i32) -> f32 {
     ((2.0 * f64::from(i) + 1.0) / 4294967295.0) as f32

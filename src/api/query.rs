@@ -55,13 +55,7 @@ impl GetValue {
             GetValue::Bool(v) => v.iter().map(|&b| i64::from(b)).collect(),
             GetValue::Int(v) => v.clone(),
             GetValue::Float(v) => v.iter().map(|&f| round_to_int(f)).collect(),
-            GetValue::Normalized(v) => v
-                .iter()
-                .map(|&f| {
-                    let scaled = f * 2147483647.0;
-                    round_to_int(scaled.clamp(-2147483648.0, 2147483647.0))
-                })
-                .collect(),
+            GetValue::Normalized(v) => v.iter().map(|&f| normalized_to_int(f)).collect(),
         }
     }
     /// As booleans.
@@ -71,6 +65,19 @@ impl GetValue {
             GetValue::Int(v) => v.iter().map(|&i| i != 0).collect(),
             GetValue::Float(v) | GetValue::Normalized(v) => v.iter().map(|&f| f != 0.0).collect(),
         }
+    }
+}
+
+/// The linear mapping of GL 1.5 section 6.1.2 (1.0 to 2^31 - 1), truncated toward zero
+/// as Mesa converts (the section leaves the rounding of the mapping open). A value whose
+/// image does not fit in 32 bits (a normal of length 2, say) or NaN gives -2^31, what
+/// Mesa's conversion yields on x86-64.
+fn normalized_to_int(f: f64) -> i64 {
+    let scaled = f * 2147483647.0;
+    if scaled.is_nan() || scaled >= 2147483648.0 || scaled <= -2147483649.0 {
+        i64::from(i32::MIN)
+    } else {
+        scaled.trunc() as i64
     }
 }
 
@@ -351,8 +358,15 @@ impl Context {
             GL_UNSIGNED_INT,
             GL_FLOAT,
         ];
-        if !formats.contains(&format) || !types.contains(&ty) {
+        if !types.contains(&ty) {
             self.set_error(GL_INVALID_ENUM);
+            return;
+        }
+        // Mesa (a GL 4.5 context) reports an unknown format with a valid type as a bad
+        // format/type combination, GL_INVALID_OPERATION (GL 4.5 section 18.2.2); GL 1.5
+        // section 4.3.2 would say GL_INVALID_ENUM. minigl reports what Mesa reports.
+        if !formats.contains(&format) {
+            self.set_error(GL_INVALID_OPERATION);
             return;
         }
         if format != GL_RGBA || ty != GL_UNSIGNED_BYTE {

@@ -119,7 +119,10 @@ fn cases_list() -> Vec<Lit> {
         lit("lighting/color-material-diffuse", "glColorMaterial(GL_FRONT, GL_DIFFUSE)", &["glColorMaterial GL_FRONT GL_DIFFUSE", "glEnable GL_COLOR_MATERIAL"]).colors(),
         lit("lighting/color-material-specular", "glColorMaterial(GL_FRONT, GL_SPECULAR)", &["glColorMaterial GL_FRONT GL_SPECULAR", "glEnable GL_COLOR_MATERIAL", "glMaterialf GL_FRONT GL_SHININESS 8"]).colors(),
         lit("lighting/color-material-emission", "glColorMaterial(GL_FRONT, GL_EMISSION)", &["glColorMaterial GL_FRONT GL_EMISSION", "glEnable GL_COLOR_MATERIAL"]).colors(),
-        lit("lighting/color-material-back", "glColorMaterial(GL_BACK, GL_DIFFUSE) with two-sided lighting on the tube", &["glLightModeli GL_LIGHT_MODEL_TWO_SIDE 1", "glColorMaterial GL_BACK GL_DIFFUSE", "glEnable GL_COLOR_MATERIAL"]).on(Scene::Tube).colors(),
+        // glColorMaterial(GL_BACK, ...) alone is left out: Mesa 22.3 does not track the
+        // colour per vertex for the back material only (it does for GL_FRONT_AND_BACK);
+        // minigl follows GL 1.5 section 2.14.3, checked in tests/mesa_divergences.rs.
+        lit("lighting/color-material-front-and-back", "glColorMaterial(GL_FRONT_AND_BACK, GL_DIFFUSE) with two-sided lighting on the tube", &["glLightModeli GL_LIGHT_MODEL_TWO_SIDE 1", "glColorMaterial GL_FRONT_AND_BACK GL_DIFFUSE", "glEnable GL_COLOR_MATERIAL"]).on(Scene::Tube).colors(),
         lit("lighting/color-material-disabled", "glColorMaterial set but GL_COLOR_MATERIAL disabled: glColor does not change the material", &["glColorMaterial GL_FRONT GL_EMISSION"]).colors(),
         lit("lighting/rescale-normal", "GL_RESCALE_NORMAL under a uniform glScalef(0.6)", &["glEnable GL_RESCALE_NORMAL"]).scale([0.6, 0.6, 0.6]),
         lit("lighting/scaled-no-rescale", "a uniform glScalef(0.6) without normal rescaling: normals grow by 1/0.6", &[]).scale([0.6, 0.6, 0.6]),

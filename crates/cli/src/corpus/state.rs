@@ -602,8 +602,8 @@ const GETTERS: [&str; 4] = [
     "glGetDoublev",
 ];
 
-/// [`STATE_PNAMES`] for `getter`; the matrices are read as integers in their own case
-/// (`queries/integer-matrices`), so that case alone shows how integer matrices convert.
+/// [`STATE_PNAMES`] for `getter`; the matrices are not read as integers (Mesa does not
+/// round them as GL 1.5 section 6.1.2 says; see `queries()`).
 fn state_pnames(getter: &str) -> Vec<&'static str> {
     STATE_PNAMES
         .iter()
@@ -690,22 +690,9 @@ fn queries() -> Vec<GenCase> {
         out.push(b.finish());
     }
 
-    let mut b = q(
-        "queries/integer-matrices",
-        "glGetIntegerv of the modelview and projection matrices (GL 1.5 section 6.1.2: \
-         rounded to the nearest integer), at their defaults and after transformations",
-    );
-    for s in ["", "glScalef 2 0.5 4", "glTranslatef 1.4 -2.6 300"] {
-        if !s.is_empty() {
-            b.l(s);
-        }
-        b.l("glGetIntegerv GL_MODELVIEW_MATRIX");
-    }
-    b.l("glMatrixMode GL_PROJECTION")
-        .l("glOrtho -2 2 -1 1 0.5 4");
-    b.l("glGetIntegerv GL_PROJECTION_MATRIX");
-    b.get_error();
-    out.push(b.finish());
+    // glGetIntegerv of a matrix is left out of the Mesa corpus: GL 1.5 section 6.1.2
+    // rounds matrix entries to the nearest integer, Mesa 22.3 maps them like colours
+    // (1.0 to 2^31 - 1). minigl follows the specification (tests/mesa_divergences.rs).
 
     let mut b = q(
         "queries/is-enabled",

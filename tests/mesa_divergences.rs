@@ -1,0 +1,56 @@
+//! The places where minigl deliberately differs from Mesa 22.3, because the GL
+//! specification leaves no choice and Mesa does otherwise. Each is left out of the
+//! Mesa-compared corpus and checked here against the specification instead.
+
+use minigl::gl::*;
+use minigl::{Context, Gl};
+
+/// GL 1.5 section 6.1.2: "If GetIntegerv is called, a floating-point value is rounded
+/// to the nearest integer", except colours, normals and depth values. Mesa maps matrix
+/// entries like colours (1.0 to 2147483647).
+#[test]
+fn integer_matrix_queries_round_to_nearest() {
+    let mut gl = Context::new(4, 4).unwrap();
+    gl.scalef(2.0, 0.5, 4.0);
+    gl.translatef(1.4, -2.6, 300.0);
+    let mut m = [0i32; 16];
+    gl.get_integerv(GL_MODELVIEW_MATRIX, &mut m);
+    // 0.5 rounds away from zero; 2.8 to 3, -1.3 to -1.
+    assert_eq!(m, [2, 0, 0, 0, 0, 1, 0, 0, 0, 0, 4, 0, 3, -1, 1200, 1]);
+}
+
+/// GL 1.5 section 2.14.3: with `glColorMaterial(GL_BACK, GL_DIFFUSE)` the back material's
+/// diffuse colour tracks the current colour at every vertex. Mesa 22.3 lights back faces
+/// with one colour for the whole primitive in that mode (it tracks per vertex for
+/// `GL_FRONT_AND_BACK`).
+#[test]
+fn back_colour_material_tracks_each_vertex() {
+    let mut gl = Context::new(32, 32).unwrap();
+    gl.enable(GL_LIGHTING);
+    gl.enable(GL_LIGHT0);
+    gl.light_modeli(GL_LIGHT_MODEL_TWO_SIDE, 1);
+    gl.color_material(GL_BACK, GL_DIFFUSE);
+    gl.enable(GL_COLOR_MATERIAL);
+    gl.light_modelfv(GL_LIGHT_MODEL_AMBIENT, &[0.0, 0.0, 0.0, 1.0]);
+    // A clockwise (back-facing) quad whose normal points away from the viewer, so the
+    // back side is lit head-on by the default light; red on the left, blue on the right.
+    gl.normal3f(0.0, 0.0, -1.0);
+    gl.begin(GL_QUADS);
+    for (x, y, c) in [
+        (-1.0, -1.0, [1.0, 0.0, 0.0]),
+        (-1.0, 1.0, [1.0, 0.0, 0.0]),
+        (1.0, 1.0, [0.0, 0.0, 1.0]),
+        (1.0, -1.0, [0.0, 0.0, 1.0]),
+    ] {
+        gl.color3f(c[0], c[1], c[2]);
+        gl.vertex2f(x, y);
+    }
+    gl.end();
+    let px = |x: usize| {
+        let i = (16 * 32 + x) * 4;
+        gl.color_buffer()[i..i + 3].to_vec()
+    };
+    let (left, right) = (px(1), px(30));
+    assert!(left[0] > 200 && left[2] < 30, "left {left:?}");
+    assert!(right[2] > 200 && right[0] < 30, "right {right:?}");
+}
