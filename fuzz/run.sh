@@ -24,7 +24,12 @@ seed() {
     local target="$1" dir="corpus/$1"
     mkdir -p "$dir"
     case "$target" in
-        glt) find ../conformance/cases -name '*.glt' -size -256k -exec cp {} "$dir/" \; ;;
+        glt)
+            find ../conformance/cases -name '*.glt' -size -256k | while read -r f; do
+                rel="${f#../conformance/cases/}"
+                cp "$f" "$dir/${rel//\//_}"
+            done
+            ;;
         scn) cp ../examples/scenes/*.scn "$dir/" ;;
         des) cp ../examples/scenes/*.des "$dir/" ;;
     esac

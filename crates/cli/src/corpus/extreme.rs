@@ -355,7 +355,8 @@ fn geometry() -> Vec<GenCase> {
     };
 
     // ±1e30 and ±3e38.
-    for (tag, big) in [("1e30", 1e30f32)] {
+    {
+        let (tag, big) = ("1e30", 1e30f32);
         let mut b = Builder::new(
             &format!("extreme/geometry/coords-{tag}"),
             Class::Exact,
