@@ -3,6 +3,7 @@
 #
 #   fuzz/run.sh [SECONDS] [TARGET...]      (default: 60 seconds; targets glt, scn, des)
 #
+# Builds with debug assertions (-a: integer overflow checks too) and optimizations.
 # Needs cargo-fuzz (`cargo install cargo-fuzz`). cargo-fuzz asks for nightly-only
 # rustc flags (-Zsanitizer=address); on a stable toolchain RUSTC_BOOTSTRAP=1 lets the
 # stable compiler accept them, which is what this script does.
@@ -35,11 +36,11 @@ seed() {
     esac
 }
 
-cargo fuzz build -O
+cargo fuzz build -O -a
 for t in "${targets[@]}"; do
     seed "$t"
     mkdir -p "artifacts/$t"
-    cargo fuzz run -O "$t" "corpus/$t" -- \
+    cargo fuzz run -O -a "$t" "corpus/$t" -- \
         -max_total_time="$secs" -timeout=10 -rss_limit_mb=4096 -max_len=65536 \
         -print_final_stats=1 2>&1 | tee "fuzz-$t.log" | grep -E "^(#[0-9]+ +DONE|==|SUMMARY|stat::|Done)" || true
 done
