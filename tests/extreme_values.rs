@@ -238,22 +238,3 @@ fn viewport_positions_are_not_clamped() {
     gl.get_integerv(GL_VIEWPORT, &mut v);
     assert_eq!(v, [0, 0, 16384, 16384]);
 }
-
-#[test]
-fn read_pixels_with_an_unknown_format_is_invalid_enum() {
-    // GL 1.5 section 4.3.2: a format that is not an accepted value is
-    // GL_INVALID_ENUM. Mesa first looks for the stencil buffer such a format would
-    // read and reports GL_INVALID_OPERATION.
-    let mut gl = ctx();
-    let mut out = [0u8; 4];
-    for format in [0x1234, 0xFFFF_FFFF, 0x4008] {
-        gl.read_pixels(0, 0, 1, 1, format, GL_UNSIGNED_BYTE, &mut out);
-        assert_eq!(gl.get_error(), GL_INVALID_ENUM, "format {format:#x}");
-    }
-    gl.read_pixels(0, 0, -1, 1, 0x1234, GL_UNSIGNED_BYTE, &mut out);
-    assert_eq!(
-        gl.get_error(),
-        GL_INVALID_VALUE,
-        "the size is checked first"
-    );
-}

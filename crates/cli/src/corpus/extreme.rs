@@ -1233,7 +1233,7 @@ fn values() -> Vec<GenCase> {
     // Out-of-range enums: every enum parameter of every modelled function in turn.
     let mut b = masked(
         "extreme/values/enums-out-of-range",
-        "every enum parameter of every modelled function given an unassigned value (0x1234), the largest value (0xFFFFFFFF) and a valid enum of the wrong kind (GL_TRIANGLES = 4, GL_LIGHT0 + 8), each call followed by glGetError: GL_INVALID_ENUM exactly where Mesa reports it. An unknown glReadPixels format is left out: GL 1.5 section 4.3.2 makes it GL_INVALID_ENUM (minigl) where Mesa reports GL_INVALID_OPERATION",
+        "every enum parameter of every modelled function given an unassigned value (0x1234), the largest value (0xFFFFFFFF) and a valid enum of the wrong kind (GL_TRIANGLES = 4, GL_LIGHT0 + 8), each call followed by glGetError: GL_INVALID_ENUM exactly where Mesa reports it.",
     );
     for sig in SIGNATURES {
         if sig.is_glu() || sig.name == "glGetError" {
@@ -1246,13 +1246,6 @@ fn values() -> Vec<GenCase> {
         let enum_slots = enum_slots(&template);
         for slot in enum_slots {
             for bad in ["0x1234", "0xFFFFFFFF", "GL_TRIANGLES", "0x4008"] {
-                // glReadPixels with an unknown format: GL 1.5 section 4.3.2 says
-                // GL_INVALID_ENUM (minigl), Mesa looks for a stencil buffer first and
-                // reports GL_INVALID_OPERATION; only the legacy format 4 (GL_TRIANGLES'
-                // value) is compared.
-                if sig.name == "glReadPixels" && slot == 5 && bad != "GL_TRIANGLES" {
-                    continue;
-                }
                 let mut t = toks.clone();
                 t[slot] = bad.to_string();
                 let call = t.join(" ").replace("{ ", "{").replace(" }", "}");
