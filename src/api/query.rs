@@ -81,6 +81,22 @@ fn normalized_to_int(f: f64) -> i64 {
     }
 }
 
+/// Whether `format` names a buffer `glReadPixels` can read, as Mesa decides it: a colour
+/// format (pixel formats, the legacy component counts 1-4 and internal formats), or a
+/// depth or stencil format.
+fn reads_a_buffer(format: GLenum) -> bool {
+    matches!(format,
+        1..=4
+        | 0x1901..=0x190A // stencil, depth, red, green, blue, alpha, RGB, RGBA, luminance(-alpha)
+        | 0x2A10 // GL_R3_G3_B2
+        | 0x803B..=0x805B // sized alpha/luminance/intensity/RGB/RGBA formats, GL_INTENSITY
+        | 0x80E0 | 0x80E1 // GL_BGR, GL_BGRA
+        | 0x81A5..=0x81A7 // GL_DEPTH_COMPONENT16/24/32
+        | 0x84F9 // GL_DEPTH_STENCIL
+        | 0x8227..=0x823C // GL_RG, GL_RG_INTEGER, sized R/RG formats
+        | 0x8D94..=0x8D9D) // integer colour formats
+}
+
 fn round_to_int(f: f64) -> i64 {
     if f.is_nan() {
         0
@@ -346,8 +362,18 @@ impl Context {
             self.set_error(GL_INVALID_VALUE);
             return;
         }
-        let formats = [
-            GL_RGBA, GL_RGB, 0x1903, 0x1904, 0x1905, 0x1906, 0x1909, 0x190A, 0x80E1, 0x1902, 0x1901,
+        // Mesa first looks for the buffer the format reads (colour, depth or stencil):
+        // a format naming none is GL_INVALID_OPERATION ("no read buffer"), where GL 1.5
+        // section 4.3.2 would say GL_INVALID_ENUM. Then an invalid type, or a colour
+        // format that is not a pixel format (e.g. the legacy component count 4), is
+        // GL_INVALID_ENUM. minigl reports what Mesa reports.
+        if !reads_a_buffer(format) {
+            self.set_error(GL_INVALID_OPERATION);
+            return;
+        }
+        let pixel_formats = [
+            GL_RGBA, GL_RGB, 0x1903, 0x1904, 0x1905, 0x1906, 0x1909, 0x190A, 0x80E0, 0x80E1,
+            0x1902, 0x1901, 0x84F9,
         ];
         let types = [
             GL_UNSIGNED_BYTE,
@@ -358,15 +384,8 @@ impl Context {
             GL_UNSIGNED_INT,
             GL_FLOAT,
         ];
-        if !types.contains(&ty) {
+        if !types.contains(&ty) || !pixel_formats.contains(&format) {
             self.set_error(GL_INVALID_ENUM);
-            return;
-        }
-        // Mesa (a GL 4.5 context) reports an unknown format with a valid type as a bad
-        // format/type combination, GL_INVALID_OPERATION (GL 4.5 section 18.2.2); GL 1.5
-        // section 4.3.2 would say GL_INVALID_ENUM. minigl reports what Mesa reports.
-        if !formats.contains(&format) {
-            self.set_error(GL_INVALID_OPERATION);
             return;
         }
         if format != GL_RGBA || ty != GL_UNSIGNED_BYTE {

@@ -115,6 +115,7 @@ impl Context {
         DrawState {
             vp_scale,
             vp_translate,
+            fb_height: self.fb.height as f32,
             rect,
             planes: ClipPlanes { user },
             cull,

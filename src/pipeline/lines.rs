@@ -34,6 +34,10 @@ use crate::framebuffer::Framebuffer;
 pub struct WinVertex {
     /// Window x, y, z (z in [0, 1] after the depth-range transform).
     pub pos: [f32; 3],
+    /// Window x and y as Mesa's line setup sees them: y measured down from the
+    /// framebuffer's top edge, computed directly as Mesa's y-flipped viewport does (not
+    /// as `height - pos[1]`, which rounds twice); see `DrawState::window`.
+    pub line_pos: [f32; 2],
     /// 1 / clip w (perspective-correct interpolation).
     pub inv_w: f32,
     /// RGBA.
@@ -339,10 +343,9 @@ pub fn draw_line<D: DepthTest, B: Blend>(
         return;
     }
     let height = i64::from(fb.height);
-    let h = fb.height as f32;
     // The top-down frame.
-    let p1 = [a.pos[0], h - a.pos[1]];
-    let p2 = [b.pos[0], h - b.pos[1]];
+    let p1 = a.line_pos;
+    let p2 = b.line_pos;
     let width = if width >= 1.0 {
         iround(width.min(LIMIT))
     } else {

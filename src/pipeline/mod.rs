@@ -70,6 +70,8 @@ pub struct DrawState {
     pub vp_scale: [f32; 3],
     /// Viewport translate (x, y, z): x + width/2, y + height/2, (near+far)/2.
     pub vp_translate: [f32; 3],
+    /// Framebuffer height (the y-down window coordinate of lines is measured from it).
+    pub fb_height: f32,
     /// Pixels that may be written: [x0, y0, x1, y1), framebuffer ∩ scissor.
     pub rect: [i64; 4],
     /// User clip planes.
@@ -121,14 +123,30 @@ const PARALLEL_MIN_PIXELS: i64 = 1 << 15;
 const DEPTH_MRD: f32 = 1.0 / 16_777_215.0;
 
 impl DrawState {
+    /// Perspective division and the viewport transform (GL 1.5 section 2.11), computed
+    /// twice, as Mesa llvmpipe computes them for each use (measured): triangles see
+    /// `ndc * scale + translate` rounded after the multiply; lines see one fused
+    /// multiply-add per coordinate in Mesa's y-down frame, except at vertices the
+    /// clipper made, which Mesa's C clipper computes unfused. The two differ by at most
+    /// one unit in the last place, which can move a line's diamond-exit decision.
     fn window(&self, v: &Vertex, face: usize) -> WinVertex {
         let inv_w = 1.0 / v.clip[3];
-        let mut pos = [0.0; 3];
-        for (i, p) in pos.iter_mut().enumerate() {
-            *p = v.clip[i] * inv_w * self.vp_scale[i] + self.vp_translate[i];
-        }
+        let ndc = [v.clip[0] * inv_w, v.clip[1] * inv_w, v.clip[2] * inv_w];
+        let (s, t) = (self.vp_scale, self.vp_translate);
+        // y_down = ndc_y * (-s_y) + (height - t_y).
+        let flip_t = self.fb_height - t[1];
+        let line_pos = if v.clipped {
+            [ndc[0] * s[0] + t[0], ndc[1] * -s[1] + flip_t]
+        } else {
+            [ndc[0].mul_add(s[0], t[0]), ndc[1].mul_add(-s[1], flip_t)]
+        };
         WinVertex {
-            pos,
+            pos: [
+                ndc[0] * s[0] + t[0],
+                ndc[1] * s[1] + t[1],
+                ndc[2] * s[2] + t[2],
+            ],
+            line_pos,
             inv_w,
             color: color_of(v, face, self.separate_specular),
         }

@@ -19,6 +19,9 @@ pub struct Vertex {
     pub color: [[f32; 4]; 2],
     /// Secondary colour (separate specular) for front and back.
     pub spec: [[f32; 3]; 2],
+    /// Made by the clipper (its window position is then computed without fused
+    /// multiply-adds, as Mesa's C clipper does; see `DrawState::window`).
+    pub clipped: bool,
 }
 
 /// The transform and lighting state resolved for a run of vertices.
