@@ -527,8 +527,10 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                 }
             }
             FillMode::Line => {
-                for (i, &edge) in edges.iter().enumerate() {
-                    if !edge {
+                // Mesa's unfilled stage draws the edges v2v0, v0v1, v1v2 in that order,
+                // which decides the colour where two edges share a pixel.
+                for i in [2, 0, 1] {
+                    if !edges[i] {
                         continue;
                     }
                     let (a, b) = (tri[i], tri[(i + 1) % 3]);
