@@ -246,30 +246,131 @@ pub fn signature(name: &str) -> Option<&'static Signature> {
 /// Real GL 1.x functions that minigl does not model: naming one in a stream is
 /// the error "outside the modelled subset", not "unknown function".
 pub const UNMODELLED: &[&str] = &[
-    "glAccum", "glAlphaFunc", "glArrayElement", "glBindTexture", "glBitmap", "glBlendColor",
-    "glBlendEquation", "glCallList", "glCallLists", "glClearAccum", "glClearIndex",
-    "glClearStencil", "glColorPointer", "glCopyPixels", "glCopyTexImage2D", "glDeleteLists",
-    "glDeleteTextures", "glDrawArrays", "glDrawBuffer", "glDrawElements", "glDrawPixels",
-    "glEdgeFlag", "glEnableClientState", "glDisableClientState", "glEndList", "glEvalCoord1f",
-    "glEvalCoord2f", "glEvalMesh1", "glEvalMesh2", "glFeedbackBuffer", "glFogf", "glFogfv",
-    "glFogi", "glFogiv", "glGenLists", "glGenTextures", "glGetTexImage", "glIndexf", "glIndexi",
-    "glInitNames", "glInterleavedArrays", "glLineStipple", "glListBase", "glLoadName",
-    "glLogicOp", "glMap1f", "glMap2f", "glMapGrid1f", "glMapGrid2f", "glNewList",
-    "glNormalPointer", "glPassThrough", "glPixelMapfv", "glPixelStoref", "glPixelStorei",
-    "glPixelTransferf", "glPixelTransferi", "glPixelZoom", "glPolygonStipple", "glPopAttrib",
-    "glPopClientAttrib", "glPopName", "glPrioritizeTextures", "glPushAttrib",
-    "glPushClientAttrib", "glPushName", "glRasterPos2f", "glRasterPos3f", "glReadBuffer",
-    "glRectf", "glRecti", "glRenderMode", "glSelectBuffer", "glStencilFunc", "glStencilMask",
-    "glStencilOp", "glTexCoord1f", "glTexCoord2f", "glTexCoord3f", "glTexCoord4f",
-    "glTexCoord2fv", "glTexCoordPointer", "glTexEnvf", "glTexEnvi", "glTexEnvfv", "glTexGenf",
-    "glTexGeni", "glTexGenfv", "glTexImage1D", "glTexImage2D", "glTexParameterf",
-    "glTexParameteri", "glTexParameterfv", "glTexSubImage2D", "glVertexPointer",
-    "glColor3i", "glColor3s", "glColor3b", "glColor3ui", "glColor3us", "glColor4i", "glColor4s",
-    "glColor4b", "glColor4ui", "glColor4us", "glSecondaryColor3f", "glMultiTexCoord2f",
-    "glActiveTexture", "glClientActiveTexture", "glGetString", "glGetPointerv",
-    "glGetTexParameterfv", "glGetLightiv", "glGetMaterialiv", "glIsList", "glIsTexture",
-    "gluBuild2DMipmaps", "gluNewQuadric", "gluSphere", "gluCylinder", "gluDisk",
-    "gluProject", "gluUnProject", "gluPickMatrix", "gluErrorString",
+    "glAccum",
+    "glAlphaFunc",
+    "glArrayElement",
+    "glBindTexture",
+    "glBitmap",
+    "glBlendColor",
+    "glBlendEquation",
+    "glCallList",
+    "glCallLists",
+    "glClearAccum",
+    "glClearIndex",
+    "glClearStencil",
+    "glColorPointer",
+    "glCopyPixels",
+    "glCopyTexImage2D",
+    "glDeleteLists",
+    "glDeleteTextures",
+    "glDrawArrays",
+    "glDrawBuffer",
+    "glDrawElements",
+    "glDrawPixels",
+    "glEdgeFlag",
+    "glEnableClientState",
+    "glDisableClientState",
+    "glEndList",
+    "glEvalCoord1f",
+    "glEvalCoord2f",
+    "glEvalMesh1",
+    "glEvalMesh2",
+    "glFeedbackBuffer",
+    "glFogf",
+    "glFogfv",
+    "glFogi",
+    "glFogiv",
+    "glGenLists",
+    "glGenTextures",
+    "glGetTexImage",
+    "glIndexf",
+    "glIndexi",
+    "glInitNames",
+    "glInterleavedArrays",
+    "glLineStipple",
+    "glListBase",
+    "glLoadName",
+    "glLogicOp",
+    "glMap1f",
+    "glMap2f",
+    "glMapGrid1f",
+    "glMapGrid2f",
+    "glNewList",
+    "glNormalPointer",
+    "glPassThrough",
+    "glPixelMapfv",
+    "glPixelStoref",
+    "glPixelStorei",
+    "glPixelTransferf",
+    "glPixelTransferi",
+    "glPixelZoom",
+    "glPolygonStipple",
+    "glPopAttrib",
+    "glPopClientAttrib",
+    "glPopName",
+    "glPrioritizeTextures",
+    "glPushAttrib",
+    "glPushClientAttrib",
+    "glPushName",
+    "glRasterPos2f",
+    "glRasterPos3f",
+    "glReadBuffer",
+    "glRectf",
+    "glRecti",
+    "glRenderMode",
+    "glSelectBuffer",
+    "glStencilFunc",
+    "glStencilMask",
+    "glStencilOp",
+    "glTexCoord1f",
+    "glTexCoord2f",
+    "glTexCoord3f",
+    "glTexCoord4f",
+    "glTexCoord2fv",
+    "glTexCoordPointer",
+    "glTexEnvf",
+    "glTexEnvi",
+    "glTexEnvfv",
+    "glTexGenf",
+    "glTexGeni",
+    "glTexGenfv",
+    "glTexImage1D",
+    "glTexImage2D",
+    "glTexParameterf",
+    "glTexParameteri",
+    "glTexParameterfv",
+    "glTexSubImage2D",
+    "glVertexPointer",
+    "glColor3i",
+    "glColor3s",
+    "glColor3b",
+    "glColor3ui",
+    "glColor3us",
+    "glColor4i",
+    "glColor4s",
+    "glColor4b",
+    "glColor4ui",
+    "glColor4us",
+    "glSecondaryColor3f",
+    "glMultiTexCoord2f",
+    "glActiveTexture",
+    "glClientActiveTexture",
+    "glGetString",
+    "glGetPointerv",
+    "glGetTexParameterfv",
+    "glGetLightiv",
+    "glGetMaterialiv",
+    "glIsList",
+    "glIsTexture",
+    "gluBuild2DMipmaps",
+    "gluNewQuadric",
+    "gluSphere",
+    "gluCylinder",
+    "gluDisk",
+    "gluProject",
+    "gluUnProject",
+    "gluPickMatrix",
+    "gluErrorString",
 ];
 
 /// Number of values the array parameter of `func` carries for `pname`, or `None`
@@ -282,8 +383,11 @@ pub fn pname_count(func: &str, pname: u32) -> Option<usize> {
         "glLight" | "glGetLight" => match pname {
             GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_POSITION => Some(4),
             GL_SPOT_DIRECTION => Some(3),
-            GL_SPOT_EXPONENT | GL_SPOT_CUTOFF | GL_CONSTANT_ATTENUATION
-            | GL_LINEAR_ATTENUATION | GL_QUADRATIC_ATTENUATION => Some(1),
+            GL_SPOT_EXPONENT
+            | GL_SPOT_CUTOFF
+            | GL_CONSTANT_ATTENUATION
+            | GL_LINEAR_ATTENUATION
+            | GL_QUADRATIC_ATTENUATION => Some(1),
             _ => None,
         },
         "glMaterial" | "glGetMaterial" => match pname {
@@ -294,9 +398,9 @@ pub fn pname_count(func: &str, pname: u32) -> Option<usize> {
         },
         "glLightModel" => match pname {
             GL_LIGHT_MODEL_AMBIENT => Some(4),
-            GL_LIGHT_MODEL_LOCAL_VIEWER | GL_LIGHT_MODEL_TWO_SIDE | GL_LIGHT_MODEL_COLOR_CONTROL => {
-                Some(1)
-            }
+            GL_LIGHT_MODEL_LOCAL_VIEWER
+            | GL_LIGHT_MODEL_TWO_SIDE
+            | GL_LIGHT_MODEL_COLOR_CONTROL => Some(1),
             _ => None,
         },
         "glGetFloat" | "glGetDouble" | "glGetInteger" | "glGetBoolean" => get_count(pname),
@@ -309,23 +413,59 @@ pub fn get_count(pname: u32) -> Option<usize> {
     use crate::gl::*;
     Some(match pname {
         GL_MODELVIEW_MATRIX | GL_PROJECTION_MATRIX => 16,
-        GL_CURRENT_COLOR | GL_VIEWPORT | GL_SCISSOR_BOX | GL_COLOR_CLEAR_VALUE
-        | GL_COLOR_WRITEMASK | GL_LIGHT_MODEL_AMBIENT => 4,
+        GL_CURRENT_COLOR
+        | GL_VIEWPORT
+        | GL_SCISSOR_BOX
+        | GL_COLOR_CLEAR_VALUE
+        | GL_COLOR_WRITEMASK
+        | GL_LIGHT_MODEL_AMBIENT => 4,
         GL_CURRENT_NORMAL => 3,
         GL_DEPTH_RANGE | GL_POLYGON_MODE | GL_MAX_VIEWPORT_DIMS | GL_POINT_SIZE_RANGE
         | GL_LINE_WIDTH_RANGE => 2,
-        GL_POINT_SIZE | GL_LINE_WIDTH | GL_CULL_FACE_MODE | GL_FRONT_FACE | GL_SHADE_MODEL
-        | GL_COLOR_MATERIAL_FACE | GL_COLOR_MATERIAL_PARAMETER | GL_DEPTH_WRITEMASK
-        | GL_DEPTH_CLEAR_VALUE | GL_DEPTH_FUNC | GL_MATRIX_MODE | GL_MODELVIEW_STACK_DEPTH
-        | GL_PROJECTION_STACK_DEPTH | GL_BLEND_DST | GL_BLEND_SRC | GL_MAX_LIGHTS
-        | GL_MAX_CLIP_PLANES | GL_MAX_MODELVIEW_STACK_DEPTH | GL_MAX_PROJECTION_STACK_DEPTH
-        | GL_SUBPIXEL_BITS | GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS
-        | GL_DEPTH_BITS | GL_POLYGON_OFFSET_UNITS | GL_POLYGON_OFFSET_FACTOR
-        | GL_LIGHT_MODEL_LOCAL_VIEWER | GL_LIGHT_MODEL_TWO_SIDE | GL_LIGHT_MODEL_COLOR_CONTROL
-        | GL_PERSPECTIVE_CORRECTION_HINT | GL_CULL_FACE | GL_LIGHTING | GL_DEPTH_TEST
-        | GL_BLEND | GL_SCISSOR_TEST | GL_NORMALIZE | GL_RESCALE_NORMAL | GL_COLOR_MATERIAL
-        | GL_LIGHT0..=GL_LIGHT7 | GL_CLIP_PLANE0..=GL_CLIP_PLANE5 | GL_POLYGON_OFFSET_FILL
-        | GL_POLYGON_OFFSET_LINE | GL_POLYGON_OFFSET_POINT => 1,
+        GL_POINT_SIZE
+        | GL_LINE_WIDTH
+        | GL_CULL_FACE_MODE
+        | GL_FRONT_FACE
+        | GL_SHADE_MODEL
+        | GL_COLOR_MATERIAL_FACE
+        | GL_COLOR_MATERIAL_PARAMETER
+        | GL_DEPTH_WRITEMASK
+        | GL_DEPTH_CLEAR_VALUE
+        | GL_DEPTH_FUNC
+        | GL_MATRIX_MODE
+        | GL_MODELVIEW_STACK_DEPTH
+        | GL_PROJECTION_STACK_DEPTH
+        | GL_BLEND_DST
+        | GL_BLEND_SRC
+        | GL_MAX_LIGHTS
+        | GL_MAX_CLIP_PLANES
+        | GL_MAX_MODELVIEW_STACK_DEPTH
+        | GL_MAX_PROJECTION_STACK_DEPTH
+        | GL_SUBPIXEL_BITS
+        | GL_RED_BITS
+        | GL_GREEN_BITS
+        | GL_BLUE_BITS
+        | GL_ALPHA_BITS
+        | GL_DEPTH_BITS
+        | GL_POLYGON_OFFSET_UNITS
+        | GL_POLYGON_OFFSET_FACTOR
+        | GL_LIGHT_MODEL_LOCAL_VIEWER
+        | GL_LIGHT_MODEL_TWO_SIDE
+        | GL_LIGHT_MODEL_COLOR_CONTROL
+        | GL_PERSPECTIVE_CORRECTION_HINT
+        | GL_CULL_FACE
+        | GL_LIGHTING
+        | GL_DEPTH_TEST
+        | GL_BLEND
+        | GL_SCISSOR_TEST
+        | GL_NORMALIZE
+        | GL_RESCALE_NORMAL
+        | GL_COLOR_MATERIAL
+        | GL_LIGHT0..=GL_LIGHT7
+        | GL_CLIP_PLANE0..=GL_CLIP_PLANE5
+        | GL_POLYGON_OFFSET_FILL
+        | GL_POLYGON_OFFSET_LINE
+        | GL_POLYGON_OFFSET_POINT => 1,
         _ => return None,
     })
 }
