@@ -65,10 +65,10 @@ pub mod framebuffer;
 pub mod gl;
 pub mod glt;
 pub mod glu;
+pub mod lecture;
 pub mod math;
 pub mod pipeline;
 pub mod profile;
-pub mod lecture;
 
 pub use api::{Context, ContextError, Gl, Unmodelled};
 pub use profile::Profile;

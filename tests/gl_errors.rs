@@ -4,6 +4,9 @@
 use minigl::gl::*;
 use minigl::{Context, Gl};
 
+/// A named GL call that should raise an error.
+type Case = (&'static str, Box<dyn Fn(&mut Context)>);
+
 fn ctx() -> Context {
     Context::new(8, 8).unwrap()
 }
@@ -26,7 +29,7 @@ fn first_error_sticks_until_read() {
 #[test]
 fn invalid_enum_for_each_enum_parameter() {
     let mut gl = ctx();
-    let calls: Vec<(&str, Box<dyn Fn(&mut Context)>)> = vec![
+    let calls: Vec<Case> = vec![
         ("glBegin", Box::new(|g| g.begin(0x1234))),
         ("glMatrixMode", Box::new(|g| g.matrix_mode(GL_COLOR))),
         ("glEnable", Box::new(|g| g.enable(0x1234))),
@@ -113,7 +116,7 @@ fn invalid_enum_for_each_enum_parameter() {
 #[test]
 fn invalid_value_for_out_of_range_values() {
     let mut gl = ctx();
-    let calls: Vec<(&str, Box<dyn Fn(&mut Context)>)> = vec![
+    let calls: Vec<Case> = vec![
         ("glViewport", Box::new(|g| g.viewport(0, 0, -1, 4))),
         ("glScissor", Box::new(|g| g.scissor(0, 0, 4, -1))),
         (

@@ -219,7 +219,10 @@ gl_enums! {
 /// The `GL_` name of `value` in a context where `candidates` are the meaningful
 /// names (several names share a value, e.g. `GL_ZERO`/`GL_POINTS`/`GL_FALSE`).
 pub fn enum_name(value: GLenum) -> Option<&'static str> {
-    ENUM_NAMES.iter().find(|(_, v)| *v == value).map(|(n, _)| *n)
+    ENUM_NAMES
+        .iter()
+        .find(|(_, v)| *v == value)
+        .map(|(n, _)| *n)
 }
 
 /// The value of a `GL_` name.
