@@ -2,8 +2,10 @@
 //! (`fuzz/src/entry.rs`) and checked for what it broke. A crash found by `fuzz/run.sh`
 //! lands in `fuzz/artifacts/<target>/`; its bytes go here inline as a new test.
 //!
-//! The coverage-guided runs so far (issue 5: glt 34 473 and 29 485 executions, scn
-//! 246 779, des 10 823, then the debug-assertion runs recorded in the issue report)
+//! The coverage-guided runs so far (issue 5; libFuzzer through cargo-fuzz with
+//! RUSTC_BOOTSTRAP=1): 60 s a target (glt 29 485 and 34 473 executions, scn 246 779,
+//! des 10 823), then 180 s a target with debug assertions (glt 106 645, scn 590 863,
+//! des 143 343)
 //! found no crash. The inputs below are the ones the extreme-case work found wrong
 //! (wrong pixels or errors, not panics) at the same entry points, kept so that the
 //! fuzz harness keeps replaying them.
