@@ -38,6 +38,8 @@ pub struct WinVertex {
     /// framebuffer's top edge, computed directly as Mesa's y-flipped viewport does (not
     /// as `height - pos[1]`, which rounds twice); see `DrawState::window`.
     pub line_pos: [f32; 2],
+    /// Window y measured down from the top edge as triangle setup sees it (unfused).
+    pub y_down: f32,
     /// 1 / clip w (perspective-correct interpolation).
     pub inv_w: f32,
     /// RGBA.

@@ -26,7 +26,7 @@ use raster::{
     fill_triangle, Affine, Flat, Perspective, PhongShader, Plane64, Reference, Rows, Shader,
     Stripe, Target, WithSecondary,
 };
-use setup::{coverage, fixed_area, snap, Plane, PlaneBasis};
+use setup::{coverage, fixed_area, snap, snap_y_down, Plane, PlaneBasis};
 use vertex::Vertex;
 
 use crate::framebuffer::Framebuffer;
@@ -140,12 +140,15 @@ impl DrawState {
         } else {
             [ndc[0].mul_add(s[0], t[0]), ndc[1].mul_add(-s[1], flip_t)]
         };
+        // Triangle setup snaps y in the y-down frame too (unfused, see `snap_y_down`).
+        let y_down = ndc[1] * -s[1] + flip_t;
         WinVertex {
             pos: [
                 ndc[0] * s[0] + t[0],
                 ndc[1] * s[1] + t[1],
                 ndc[2] * s[2] + t[2],
             ],
+            y_down,
             line_pos,
             inv_w,
             color: color_of(v, face, self.separate_specular),
@@ -377,7 +380,9 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
     fn triangle(&mut self, tri: [&Vertex; 3], edges: [bool; 3], provoking: &Vertex) {
         let ds = self.ds;
         let win = tri.map(|v| ds.window(v, 0));
-        let fixed = win.map(|w| (snap(w.pos[0]), snap(w.pos[1])));
+        // llvmpipe snaps in its y-down framebuffer frame; mirroring the snapped integer
+        // back to y-up is exact, mirroring the float first is not (setup::snap_y_down).
+        let fixed = win.map(|w| (snap(w.pos[0]), snap_y_down(w.y_down, ds.fb_height)));
         let area = fixed_area(&fixed);
         if area == 0 {
             return;

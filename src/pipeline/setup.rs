@@ -27,6 +27,15 @@ pub fn snap(v: f32) -> i64 {
     (v * FIXED_ONE as f32).round_ties_even() as i64
 }
 
+/// The fixed-point y (pixel centre at 0, y up) of a vertex whose window y measured down
+/// from the top edge of a `height`-row framebuffer is `y_down`. llvmpipe snaps in that
+/// y-down frame; the snapped value is mirrored back exactly in integers, so coverage is
+/// llvmpipe's to the bit (snapping `height - y_down` in float would round differently).
+#[inline]
+pub fn snap_y_down(y_down: f32, height: f32) -> i64 {
+    (height as i64 - 1) * FIXED_ONE - snap(y_down)
+}
+
 /// One edge function `E(x, y) = a x + b y + c` over fixed-point pixel centres, with the
 /// tie rule folded into `c`: a pixel is inside when `E >= 0` for all three edges.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
