@@ -40,7 +40,15 @@ cargo fuzz build -O -a
 for t in "${targets[@]}"; do
     seed "$t"
     mkdir -p "artifacts/$t"
+    set +e
     cargo fuzz run -O -a "$t" "corpus/$t" -- \
         -max_total_time="$secs" -timeout=10 -rss_limit_mb=4096 -max_len=65536 \
-        -print_final_stats=1 2>&1 | tee "fuzz-$t.log" | grep -E "^(#[0-9]+ +DONE|==|SUMMARY|stat::|Done)" || true
+        -print_final_stats=1 >"fuzz-$t.log" 2>&1
+    status=$?
+    set -e
+    grep -E "^(#[0-9]+ +DONE|==|SUMMARY|stat::number_of_executed_units|Done)" "fuzz-$t.log" | sed "s/^/$t: /" || true
+    if [ "$status" -ne 0 ]; then
+        echo "fuzz target $t failed (exit $status): see fuzz/fuzz-$t.log and fuzz/artifacts/$t/" >&2
+        exit 1
+    fi
 done
