@@ -1,5 +1,6 @@
 //! The generator of the conformance corpus (`minigl gen-corpus`): every stream under
-//! `conformance/cases/` except the hand-copied lecture cases is written by this module,
+//! `conformance/cases/` except the hand-copied lecture cube cases ([`HAND_WRITTEN`]) is
+//! written by this module,
 //! deterministically from a seed, so the committed files can be checked to be current.
 //!
 //! Each area is a module returning its [`GenCase`]s; [`generate`] collects them all.
@@ -10,6 +11,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 mod extreme;
+mod lecture;
 mod lighting;
 mod primitives;
 mod raster;
@@ -18,8 +20,9 @@ mod state;
 /// The seed the committed corpus is generated with.
 pub const DEFAULT_SEED: u64 = 1;
 
-/// Areas (top-level folders of `conformance/cases/`) written by hand, not generated.
-pub const HAND_WRITTEN_AREAS: &[&str] = &["lecture"];
+/// Cases (paths below `conformance/cases/` without `.glt`) written by hand, not generated:
+/// the lecture's OpenGL sample, copied from the shared cases.
+pub const HAND_WRITTEN: &[&str] = &["lecture/cube-flat", "lecture/cube-smooth"];
 
 /// One generated stream.
 #[derive(Clone, Debug, PartialEq)]
@@ -286,6 +289,7 @@ pub fn generate(seed: u64) -> Vec<GenCase> {
     all.extend(lighting::cases());
     all.extend(state::cases());
     all.extend(extreme::cases());
+    all.extend(lecture::cases());
     all
 }
 
@@ -297,16 +301,11 @@ fn case_path(dir: &Path, name: &str) -> PathBuf {
 /// Generated-area `.glt` files below `dir` that the generator no longer writes.
 fn stale(dir: &Path, cases: &[GenCase]) -> Vec<PathBuf> {
     let wanted: HashSet<PathBuf> = cases.iter().map(|c| case_path(dir, &c.name)).collect();
+    let hand: HashSet<PathBuf> = HAND_WRITTEN.iter().map(|n| case_path(dir, n)).collect();
     let mut files = crate::case::files_below(dir, &["glt"]).unwrap_or_default();
     files.retain(|p| {
-        let mut parts = p.strip_prefix(dir).unwrap_or(p).components();
-        let area = parts
-            .next()
-            .map(|c| c.as_os_str().to_string_lossy().to_string());
-        let in_area = parts.next().is_some();
-        in_area
-            && !area.is_some_and(|a| HAND_WRITTEN_AREAS.contains(&a.as_str()))
-            && !wanted.contains(p)
+        let in_area = p.strip_prefix(dir).unwrap_or(p).components().count() > 1;
+        in_area && !hand.contains(p) && !wanted.contains(p)
     });
     files
 }
@@ -366,10 +365,9 @@ mod tests {
         let names: HashSet<_> = a.iter().map(|c| c.name.as_str()).collect();
         assert_eq!(names.len(), a.len(), "duplicate case names");
         for c in &a {
-            let area = c.name.split('/').next().unwrap_or("");
             assert!(
-                !HAND_WRITTEN_AREAS.contains(&area),
-                "{} in a hand area",
+                !HAND_WRITTEN.contains(&c.name.as_str()),
+                "{} is a hand-written case",
                 c.name
             );
         }
