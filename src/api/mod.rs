@@ -7,6 +7,7 @@
 //! - [`raster_state`]: rasterization and fragment state, `glClear` (chapters 3-4)
 //! - [`query`]: enables and `glGet*` (chapter 6)
 //! - [`resolve`]: GL state → the pipeline's per-draw inputs
+//! - [`rust_api`]: GL errors as `Result`, typed primitives, saving PNGs
 
 pub mod context;
 pub mod functions;
@@ -15,8 +16,10 @@ pub mod lighting;
 pub mod query;
 pub mod raster_state;
 pub mod resolve;
+pub mod rust_api;
 pub mod state;
 pub mod transform;
 
 pub use context::{Context, ContextError, Unmodelled};
 pub use functions::Gl;
+pub use rust_api::{GlError, Primitive};
