@@ -156,6 +156,35 @@ impl DrawState {
     }
 }
 
+/// The window coordinates triangle setup and its planes use (no colour, no line
+/// positions): [`DrawState::window`]'s `pos`, `y_down` and `inv_w`, the same operations.
+#[derive(Clone, Copy, Debug)]
+struct TriWin {
+    pos: [f32; 3],
+    y_down: f32,
+    inv_w: f32,
+}
+
+impl DrawState {
+    /// [`DrawState::window`] restricted to what filled triangles need.
+    #[inline]
+    fn tri_window(&self, v: &Vertex) -> TriWin {
+        let inv_w = 1.0 / v.clip[3];
+        let ndc = [v.clip[0] * inv_w, v.clip[1] * inv_w, v.clip[2] * inv_w];
+        let (s, t) = (self.vp_scale, self.vp_translate);
+        let flip_t = self.fb_height - t[1];
+        TriWin {
+            pos: [
+                ndc[0] * s[0] + t[0],
+                ndc[1] * s[1] + t[1],
+                ndc[2] * s[2] + t[2],
+            ],
+            y_down: ndc[1] * -s[1] + flip_t,
+            inv_w,
+        }
+    }
+}
+
 fn color_of(v: &Vertex, face: usize, separate: bool) -> [f32; 4] {
     let c = v.color[face];
     if separate {
@@ -200,7 +229,7 @@ fn run<D: DepthTest, B: Blend + Send>(
     mode: GLenum,
     verts: &[Vertex],
 ) {
-    let prims = assemble(mode, verts.len(), ds.quad_split(verts));
+    let prims = assemble(mode, verts.len(), ds.quad_split(mode, verts));
     let threads = ds.threads.max(1);
     let parallel = threads > 1
         && prims.points.is_empty()
@@ -379,7 +408,7 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
     /// A triangle inside every clip plane, with boundary-edge flags and the provoking vertex.
     fn triangle(&mut self, tri: [&Vertex; 3], edges: [bool; 3], provoking: &Vertex) {
         let ds = self.ds;
-        let win = tri.map(|v| ds.window(v, 0));
+        let win = tri.map(|v| ds.tri_window(v));
         // llvmpipe snaps in its y-down framebuffer frame; mirroring the snapped integer
         // back to y-up is exact, mirroring the float first is not (setup::snap_y_down).
         let fixed = win.map(|w| (snap(w.pos[0]), snap_y_down(w.y_down, ds.fb_height)));

@@ -69,7 +69,11 @@ fn quad(out: &mut Vec<Tri>, p: [usize; 4], pv: usize, split: QuadSplit) {
 
 impl super::DrawState {
     /// The quad split Mesa llvmpipe uses for a `GL_QUADS` primitive of `verts` in this state.
-    pub fn quad_split(&self, verts: &[super::vertex::Vertex]) -> QuadSplit {
+    pub fn quad_split(&self, mode: GLenum, verts: &[super::vertex::Vertex]) -> QuadSplit {
+        if mode != GL_QUADS {
+            // Only `GL_QUADS` splits by this choice.
+            return QuadSplit::P0P2;
+        }
         let pipeline = self.fill != [super::FillMode::Fill; 2]
             || self.offset[1].is_some()
             || self.offset[2].is_some()

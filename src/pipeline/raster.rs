@@ -520,8 +520,128 @@ fn write<D: DepthTest, B: Blend>(
     }
 }
 
+/// Widest pixel box filled by [`fill_small`].
+const SMALL: usize = 16;
+
 /// Fills a triangle: every pixel whose centre passes the three edge functions.
 pub fn fill_triangle<S: Shader, D: DepthTest, B: Blend>(
+    rows: &mut Rows<'_, '_>,
+    target: &Target<B>,
+    cov: &Coverage,
+    z: &Plane,
+    shader: &S,
+) {
+    if cov.x1 - cov.x0 < SMALL as i64 {
+        return fill_small::<S, D, B>(rows, target, cov, z, shader);
+    }
+    fill_rows::<S, D, B>(rows, target, cov, z, shader);
+}
+
+/// [`fill_triangle`] for boxes narrower than [`SMALL`] pixels: each row's span is found
+/// by stepping the edge functions from the box's left column (the edge values of a row
+/// are those of the previous row plus `step_y`, exact in integers), and the span is
+/// processed in one piece. The pixels, values and writes are those of [`fill_rows`].
+#[inline]
+fn fill_small<S: Shader, D: DepthTest, B: Blend>(
+    rows: &mut Rows<'_, '_>,
+    target: &Target<B>,
+    cov: &Coverage,
+    z: &Plane,
+    shader: &S,
+) {
+    let [e0, e1, e2] = &cov.edges;
+    let (s0, s1, s2) = (e0.step_x, e1.step_x, e2.step_x);
+    let mut zbuf = [0u32; SMALL];
+    let mut cbuf = [0u32; SMALL];
+    let mut wbuf = [0u32; SMALL];
+    let mut left = [
+        e0.at(cov.x0, cov.y0),
+        e1.at(cov.x0, cov.y0),
+        e2.at(cov.x0, cov.y0),
+    ];
+    for y in cov.y0..=cov.y1 {
+        let [mut c0, mut c1, mut c2] = left;
+        left = [
+            left[0] + e0.step_y,
+            left[1] + e1.step_y,
+            left[2] + e2.step_y,
+        ];
+        let mut x = cov.x0;
+        while x <= cov.x1 && (c0 | c1 | c2) < 0 {
+            (c0, c1, c2, x) = (c0 + s0, c1 + s1, c2 + s2, x + 1);
+        }
+        let lo = x;
+        while x <= cov.x1 && (c0 | c1 | c2) >= 0 {
+            (c0, c1, c2, x) = (c0 + s0, c1 + s1, c2 + s2, x + 1);
+        }
+        if x == lo || lo < 0 {
+            continue;
+        }
+        let Some((color_row, depth_row)) = rows.row(y) else {
+            continue;
+        };
+        let n = (x - lo) as usize;
+        let xs = lo as usize;
+        let (Some(depth), Some(color)) = (
+            depth_row.get_mut(xs..xs + n),
+            color_row.get_mut(xs * 4..(xs + n) * 4),
+        ) else {
+            continue;
+        };
+        let fy = y as f32;
+        let zr = RowPlane::new(z, fy);
+        let zs = &mut zbuf[..n];
+        span_depth::<D>(&zr, lo, zs);
+        let cs = &mut cbuf[..n];
+        shader.span(lo, fy, cs);
+        write_words::<D, B>(target, zs, cs, depth, color, &mut wbuf[..n]);
+    }
+}
+
+/// The fixed-point depths of the row pixels `x ..= x + zs.len() - 1` (nothing to do when
+/// the depth test is off).
+#[inline(always)]
+fn span_depth<D: DepthTest>(zr: &RowPlane, x: i64, zs: &mut [u32]) {
+    if !D::ENABLED {
+        return;
+    }
+    if zr.dx == 0.0 {
+        // Depth constant along the row (`dx x` is the same zero for all x >= 0).
+        zs.fill(depth_to_fixed(zr.at(x as f32)));
+    } else {
+        for (i, o) in zs.iter_mut().enumerate() {
+            *o = depth_to_fixed(zr.at((x as i32 + i as i32) as f32));
+        }
+    }
+}
+
+/// [`write`] to RGBA8 bytes, through `words` (one per pixel) when they are not aligned.
+#[inline(always)]
+fn write_words<D: DepthTest, B: Blend>(
+    target: &Target<B>,
+    zs: &[u32],
+    cs: &[u32],
+    depth: &mut [u32],
+    color: &mut [u8],
+    words: &mut [u32],
+) {
+    match bytemuck::try_cast_slice_mut::<u8, u32>(color) {
+        Ok(w) => write::<D, B>(target, zs, cs, depth, w),
+        Err(_) => {
+            // Unaligned colour storage: through a word buffer.
+            for (w, px) in words.iter_mut().zip(color.chunks_exact(4)) {
+                *w = u32::from_ne_bytes([px[0], px[1], px[2], px[3]]);
+            }
+            write::<D, B>(target, zs, cs, depth, words);
+            for (w, px) in words.iter().zip(color.chunks_exact_mut(4)) {
+                px.copy_from_slice(&w.to_ne_bytes());
+            }
+        }
+    }
+}
+
+/// [`fill_triangle`] row by row: spans by division, processed in chunks of [`CHUNK`].
+fn fill_rows<S: Shader, D: DepthTest, B: Blend>(
     rows: &mut Rows<'_, '_>,
     target: &Target<B>,
     cov: &Coverage,
@@ -554,32 +674,10 @@ pub fn fill_triangle<S: Shader, D: DepthTest, B: Blend>(
                 break;
             };
             let zs = &mut zbuf[..n];
-            if D::ENABLED {
-                if zr.dx == 0.0 {
-                    // Depth constant along the row (`dx x` is the same zero for all x >= 0).
-                    zs.fill(depth_to_fixed(zr.at(x as f32)));
-                } else {
-                    for (i, o) in zs.iter_mut().enumerate() {
-                        *o = depth_to_fixed(zr.at((x as i32 + i as i32) as f32));
-                    }
-                }
-            }
+            span_depth::<D>(&zr, x, zs);
             let cs = &mut cbuf[..n];
             shader.span(x, fy, cs);
-            match bytemuck::try_cast_slice_mut::<u8, u32>(color) {
-                Ok(words) => write::<D, B>(target, zs, cs, depth, words),
-                Err(_) => {
-                    // Unaligned colour storage: through a word buffer.
-                    let words = &mut wbuf[..n];
-                    for (w, px) in words.iter_mut().zip(color.chunks_exact(4)) {
-                        *w = u32::from_ne_bytes([px[0], px[1], px[2], px[3]]);
-                    }
-                    write::<D, B>(target, zs, cs, depth, words);
-                    for (w, px) in words.iter().zip(color.chunks_exact_mut(4)) {
-                        px.copy_from_slice(&w.to_ne_bytes());
-                    }
-                }
-            }
+            write_words::<D, B>(target, zs, cs, depth, color, &mut wbuf[..n]);
             x += n as i64;
         }
     }

@@ -24,7 +24,24 @@ const MAX_WINDOW_COORD: f32 = (1 << 20) as f32;
 #[inline]
 pub fn snap(v: f32) -> i64 {
     let v = (v - PIXEL_CENTER).clamp(-MAX_WINDOW_COORD, MAX_WINDOW_COORD);
-    (v * FIXED_ONE as f32).round_ties_even() as i64
+    round_ties_even(v * FIXED_ONE as f32) as i64
+}
+
+/// 2^23: from here on every f32 is an integer.
+const TWO_23: f32 = 8_388_608.0;
+
+/// `x.round_ties_even()` without the libm call it compiles to on baseline x86-64:
+/// below 2^23 in magnitude, `|x| + 2^23` lands where the spacing of floats is 1, so the
+/// addition rounds half to even and subtracting 2^23 again is exact; from 2^23 on (and
+/// for NaN) the value is its own rounding.
+#[inline(always)]
+fn round_ties_even(x: f32) -> f32 {
+    let a = x.abs();
+    if a < TWO_23 {
+        ((a + TWO_23) - TWO_23).copysign(x)
+    } else {
+        x
+    }
 }
 
 /// The fixed-point y (pixel centre at 0, y up) of a vertex whose window y measured down
@@ -244,6 +261,45 @@ mod tests {
         let b = covered([(1.2, 1.7), (4.4, 8.8), (9.3, 3.1)]);
         assert_eq!(a, b);
         assert!(!a.is_empty());
+    }
+
+    #[test]
+    fn inline_rounding_is_round_ties_even() {
+        let mut seed = 3u64;
+        let mut vals = vec![
+            0.5,
+            1.5,
+            2.5,
+            -0.5,
+            -1.5,
+            -2.5,
+            8_388_607.5,
+            4_194_304.5,
+            -0.0,
+        ];
+        vals.extend([
+            f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            16_777_216.0,
+            1e30,
+        ]);
+        for _ in 0..100_000 {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let bits = (seed >> 32) as u32;
+            vals.push(f32::from_bits(bits));
+            vals.push((bits >> 4) as f32 / 16.0 - 1e7 * 0.5);
+        }
+        for v in vals {
+            let (got, want) = (round_ties_even(v), v.round_ties_even());
+            assert!(
+                got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()) || got == want,
+                "{v}: {got} vs {want}"
+            );
+            assert_eq!(got as i64, want as i64, "{v}");
+        }
     }
 
     #[test]
