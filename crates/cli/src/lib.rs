@@ -1,6 +1,8 @@
 //! The `minigl` command's library: the conformance corpus generator, the comparison
-//! classes, the harness that runs every case through minigl and Mesa, and the HTML report.
+//! classes, the harness that runs every case through minigl and Mesa, the HTML report, and
+//! the bench.
 
+pub mod bench;
 pub mod case;
 /// `println!` that never panics: a closed standard output (`minigl ... | head`) ends the
 /// output quietly instead of aborting the command.

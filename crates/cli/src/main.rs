@@ -1,6 +1,6 @@
 //! `minigl`: render call streams and the lecture's demos, and check minigl against Mesa.
 
-mod bench;
+use minigl_cli::bench;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use minigl_cli::conformance::{self, CaseResult, Reference};
