@@ -74,15 +74,44 @@ fn calc_normal_of_nearly_collinear_points_is_unit_or_zero() {
         let n = calc_normal(DVec3::ZERO, DVec3::X * s, DVec3::Y * s);
         assert!((n - DVec3::Z).length() < 1e-12, "scale {s}: {n}");
     }
-    // At 1e±150 the squared length of the cross product under- or overflows double:
-    // the polygon then counts as degenerate (zero normal, skipped), never NaN.
-    for s in [1e-150, 1e150] {
+    // From 1e±150 on, the squared length of the unscaled cross product would under- or
+    // overflow double; the power-of-two prescaling keeps the normal, down to subnormal
+    // coordinates and up to the largest finite ones, for both methods.
+    for s in [
+        1e-150,
+        1e150,
+        1e-300,
+        1e300,
+        1e-310,
+        f64::MIN_POSITIVE,
+        1e307,
+    ] {
         let n = calc_normal(DVec3::ZERO, DVec3::X * s, DVec3::Y * s);
-        assert!(
-            n == DVec3::ZERO || (n - DVec3::Z).length() < 1e-12,
-            "scale {s}: {n}"
+        assert_eq!(n, DVec3::Z, "scale {s}");
+        let square = [
+            DVec3::ZERO,
+            DVec3::X * s,
+            (DVec3::X + DVec3::Y) * s,
+            DVec3::Y * s,
+        ];
+        assert_eq!(newell(&square), DVec3::Z, "scale {s}");
+        // Far from the origin too (the centroid sum stays finite).
+        let off = DVec3::splat(3.0 * s);
+        assert_eq!(
+            newell(&square.map(|p| p + off)),
+            DVec3::Z,
+            "scale {s}, offset"
         );
     }
+    // The scaling is exact: an ordinary polygon's normal is the same bits as the
+    // unscaled formula gives.
+    let (p0, p1, p2) = (
+        DVec3::new(0.3, -1.7, 2.2),
+        DVec3::new(4.1, 0.9, -0.6),
+        DVec3::new(-2.5, 3.3, 1.05),
+    );
+    let (a, b) = (p1 - p0, p2 - p0);
+    assert_eq!(calc_normal(p0, p1, p2), a.cross(b) / a.cross(b).length());
     // Non-finite input gives zero, not NaN.
     let n = calc_normal(DVec3::ZERO, DVec3::new(f64::NAN, 0.0, 0.0), DVec3::Y);
     assert_eq!(n, DVec3::ZERO);

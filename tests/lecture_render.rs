@@ -213,6 +213,51 @@ fn light_at_infinity_needs_a_direction() {
 }
 
 #[test]
+fn values_beyond_single_precision_are_refused_before_any_gl_call() {
+    let base = load("pyramid.scn");
+    let modes = [Mode::Wire, Mode::Flat, Mode::Gouraud, Mode::Phong];
+    let refused = |s: &Scene, needle: &str| {
+        for mode in modes {
+            let mut log = Log::default();
+            let e = render(s, &opts(mode, Lighting::Lecture), &mut log).unwrap_err();
+            assert!(
+                matches!(e, RenderError::SinglePrecision { .. }),
+                "{mode:?}: {e}"
+            );
+            let text = e.to_string();
+            assert!(text.contains(needle), "{text}");
+            assert!(text.contains("beyond single precision"), "{text}");
+            assert!(log.calls.is_empty(), "{mode:?}: GL was called");
+        }
+    };
+    // A point that GL's float would turn into an infinity.
+    let mut s = base.clone();
+    s.objects[0].world[4].z = 1e39;
+    refused(&s, "object pyramid.des: point 5 at world coordinates (");
+    // A point of 1e38 still fits, and renders.
+    let mut s = base.clone();
+    s.objects[0].world[4].z = 1e38;
+    render(
+        &s,
+        &opts(Mode::Flat, Lighting::Lecture),
+        &mut Log::default(),
+    )
+    .unwrap();
+    // A light position.
+    let mut s = base.clone();
+    s.lights[0].x = -1e300;
+    refused(&s, "light 1: position (-1e300, ");
+    // A view whose projection overflows single precision.
+    let mut s = base.clone();
+    s.view.rho = 1e308;
+    refused(&s, "the view (screen distance 200.0, rho 1e308)");
+    // A screen distance so small that the frustum's sides become infinite.
+    let mut s = base.clone();
+    s.view.scrn_dist = 1e-40;
+    refused(&s, "glFrustum(-inf, inf");
+}
+
+#[test]
 fn window_size_is_checked() {
     let s = load("pyramid.scn");
     let o = RenderOptions {

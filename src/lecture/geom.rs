@@ -49,19 +49,48 @@ fn unit_or_zero(n: DVec3, scale: f64) -> DVec3 {
 /// lecture divides by zero (the three points collinear or coincident, which gives
 /// NaN) this returns the zero vector, marking the polygon degenerate.
 pub fn calc_normal(p0: DVec3, p1: DVec3, p2: DVec3) -> DVec3 {
-    let a = p1 - p0;
-    let b = p2 - p0;
+    let (a, b) = (p1 - p0, p2 - p0);
+    let Some(k) = unit_exponent(a.abs().max(b.abs()).max_element()) else {
+        return DVec3::ZERO;
+    };
+    let (a, b) = (scale_pow2(a, k), scale_pow2(b, k));
     unit_or_zero(a.cross(b), a.length_squared() + b.length_squared())
+}
+
+/// The power of two `k` that brings a largest magnitude `m` near 1 (`m·2^k` in [1, 2)
+/// up to the rounding of `log2`), or `None` when `m` is zero or not finite. Scaling
+/// by a power of two is exact, so a normal computed from scaled vectors has the same
+/// direction bits as one computed unscaled wherever that one neither over- nor
+/// underflows: the scaling only rescues coordinates near 1e±150 and beyond, whose
+/// squares leave double's range.
+fn unit_exponent(m: f64) -> Option<i32> {
+    (m > 0.0 && m.is_finite()).then(|| -(m.log2().floor() as i32))
+}
+
+/// `v·2^k`, exactly, in steps that stay inside double's exponent range.
+fn scale_pow2(mut v: DVec3, mut k: i32) -> DVec3 {
+    while k != 0 {
+        let step = k.clamp(-1000, 1000);
+        v *= f64::from_bits(((1023 + step) as u64) << 52);
+        k -= step;
+    }
+    v
 }
 
 /// Newell's method: the unit normal of the plane that best fits the polygon
 /// (`N_x = Σ (y_i − y_j)(z_i + z_j)`, … over the edges i → j), or the zero vector
-/// if the polygon has no area. Coordinates are taken relative to the centroid so
-/// that polygons far from the origin keep their precision.
+/// if the polygon has no area. Coordinates are scaled by a power of two (exact) so
+/// that neither huge nor tiny polygons leave double's range, and taken relative to
+/// the centroid so that polygons far from the origin keep their precision.
 pub fn newell(points: &[DVec3]) -> DVec3 {
     if points.len() < 3 {
         return DVec3::ZERO;
     }
+    let Some(k) = unit_exponent(points.iter().fold(0.0, |m, p| p.abs().max_element().max(m)))
+    else {
+        return DVec3::ZERO;
+    };
+    let points: Vec<DVec3> = points.iter().map(|&p| scale_pow2(p, k)).collect();
     let centre = points.iter().copied().sum::<DVec3>() / points.len() as f64;
     let mut n = DVec3::ZERO;
     let mut scale = 0.0;

@@ -208,6 +208,12 @@ pub enum RenderError {
         /// Height asked for.
         height: u32,
     },
+    /// A value GL would receive lies beyond single precision, which GL's pipeline
+    /// computes in (`what` names it: an object's point, a light, or the view).
+    SinglePrecision {
+        /// What is out of range, and its value.
+        what: String,
+    },
     /// The minigl context could not be created, or its GL reported an error.
     Context(String),
 }
@@ -233,6 +239,12 @@ impl fmt::Display for RenderError {
                     "window size {width}x{height} must be 1 to 16384 pixels a side"
                 )
             }
+            RenderError::SinglePrecision { what } => write!(
+                f,
+                "{what} is beyond single precision (finite and at most {:e} in magnitude), \
+                 which GL renders in",
+                f32::MAX
+            ),
             RenderError::Context(message) => write!(f, "minigl: {message}"),
         }
     }
@@ -327,6 +339,60 @@ fn validate(scene: &Scene, opts: &RenderOptions) -> Result<(), RenderError> {
                 n: o.material.n,
             });
         }
+    }
+    validate_single_precision(scene, opts)
+}
+
+/// Whether `v` survives the conversion to GL's `float`: finite, and finite as `f32`.
+fn fits_f32(v: f64) -> bool {
+    (v as f32).is_finite()
+}
+
+/// Every value the stream hands GL must fit single precision: GL converts the
+/// `glVertex3d` points, the light positions and the `glFrustum`/`glLoadMatrixd`
+/// values to `float` (GL 1.5 section 2.1.1), where beyond `f32::MAX` they become
+/// infinities and the primitives that use them vanish or the call is refused. The
+/// projection's planes must also stay distinct in single precision.
+fn validate_single_precision(scene: &Scene, opts: &RenderOptions) -> Result<(), RenderError> {
+    let out = |what: String| Err(RenderError::SinglePrecision { what });
+    for o in &scene.objects {
+        for (i, p) in o.world.iter().enumerate() {
+            if !p.to_array().into_iter().all(fits_f32) {
+                return out(format!(
+                    "object {}: point {} at world coordinates ({:?}, {:?}, {:?})",
+                    o.name,
+                    i + 1,
+                    p.x,
+                    p.y,
+                    p.z
+                ));
+            }
+        }
+    }
+    for (i, l) in scene.lights.iter().enumerate() {
+        if !l.position().to_array().into_iter().all(fits_f32) {
+            return out(format!(
+                "light {}: position ({:?}, {:?}, {:?})",
+                i + 1,
+                l.x,
+                l.y,
+                l.z
+            ));
+        }
+    }
+    let frustum = frustum_for(scene, opts.width, opts.height).map(|v| v as f32);
+    let [l, r, b, t, n, f] = frustum;
+    let distinct = l < r && b < t && 0.0 < n && n < f;
+    let fits = frustum.iter().all(|v| v.is_finite())
+        && distinct
+        && viewing_matrix(&scene.view).into_iter().all(fits_f32);
+    if !fits {
+        let v = &scene.view;
+        return out(format!(
+            "the view (screen distance {:?}, rho {:?}) with the scene's depths, giving \
+             glFrustum({l}, {r}, {b}, {t}, {n}, {f}),",
+            v.scrn_dist, v.rho
+        ));
     }
     Ok(())
 }
