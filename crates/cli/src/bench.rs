@@ -49,6 +49,10 @@ pub struct BenchArgs {
     /// `bench.png` (ms/frame against max |Δ| vs llvmpipe) and `bench.csv`.
     #[arg(long, value_name = "DIR")]
     pub report: Option<PathBuf>,
+    /// Internal: measure minigl's memory for one workload in this process and print
+    /// `memory PEAK_BYTES FRAMEBUFFER_BYTES` (the bench runs it as a child process).
+    #[arg(long, value_name = "WORKLOAD", hide = true)]
+    pub memory_probe: Option<String>,
 }
 
 /// The fixed workloads.
@@ -345,8 +349,9 @@ pub struct Row {
     pub renderer: &'static str,
     /// minigl's profile; `-` for Mesa.
     pub profile: String,
-    /// minigl threads, or llvmpipe's `LP_NUM_THREADS` (0: on the calling thread).
-    pub threads: usize,
+    /// minigl threads, or llvmpipe's `LP_NUM_THREADS` (0: on the calling thread);
+    /// `None` for a driver's own default (llvmpipe unset, softpipe).
+    pub threads: Option<usize>,
     /// Median milliseconds per frame.
     pub ms_per_frame: f64,
     /// Throughput unit and value.
@@ -357,6 +362,89 @@ pub struct Row {
     pub vs_reference: Option<Diff>,
     /// Time relative to llvmpipe `LP_NUM_THREADS=0`.
     pub ratio: Option<f64>,
+    /// minigl's own memory for the workload, where measured (see [`memory_probe`]).
+    pub memory: Option<Memory>,
+}
+
+/// `threads` as the table shows it: the count, or `def` for a driver's default.
+pub fn threads_text(threads: Option<usize>) -> String {
+    threads.map_or("def".to_string(), |t| t.to_string())
+}
+
+/// Memory a minigl context needs for one workload, measured in a process of its own
+/// so that neither Mesa nor the other renderers count.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Memory {
+    /// Peak resident memory above the process's resident size just before the
+    /// context was created (bytes): the buffers, the pipeline's scratch and whatever
+    /// else drawing the frames touched.
+    pub peak_bytes: u64,
+    /// The framebuffer's own size: RGBA8 colour and 24-bit depth in 32-bit words.
+    pub framebuffer_bytes: u64,
+}
+
+impl Memory {
+    /// `peak_bytes` relative to the framebuffer.
+    pub fn ratio(self) -> f64 {
+        self.peak_bytes as f64 / self.framebuffer_bytes as f64
+    }
+}
+
+/// A `/proc/self/status` field in bytes (`VmRSS`, `VmHWM`).
+fn proc_status_bytes(field: &str) -> Result<u64, String> {
+    let status = std::fs::read_to_string("/proc/self/status")
+        .map_err(|e| format!("/proc/self/status: {e}"))?;
+    status
+        .lines()
+        .find_map(|l| l.strip_prefix(field)?.strip_prefix(':'))
+        .and_then(|v| v.trim().strip_suffix("kB")?.trim().parse::<u64>().ok())
+        .map(|kb| kb * 1024)
+        .ok_or_else(|| format!("/proc/self/status has no {field} in kB"))
+}
+
+/// Measures minigl's memory for `w` in this process (exact profile, one thread, two
+/// frames): the peak resident size (`VmHWM`, reset through `/proc/self/clear_refs`
+/// first) above the resident size before the context exists. Linux only.
+pub fn memory_probe(w: Workload) -> Result<Memory, String> {
+    let data = Data::new();
+    std::fs::write("/proc/self/clear_refs", "5")
+        .map_err(|e| format!("/proc/self/clear_refs: {e}"))?;
+    let base = proc_status_bytes("VmRSS")?;
+    let mut ctx = Context::new(w.size(), w.size()).map_err(|e| e.to_string())?;
+    for _ in 0..2 {
+        draw(w, &data, &mut ctx);
+    }
+    let peak = proc_status_bytes("VmHWM")?;
+    drop(ctx);
+    Ok(Memory {
+        peak_bytes: peak.saturating_sub(base),
+        framebuffer_bytes: u64::from(w.size()) * u64::from(w.size()) * 8,
+    })
+}
+
+/// Runs [`memory_probe`] in a child process (this executable, `bench --memory-probe W`).
+fn memory_in_child(w: Workload) -> Result<Memory, String> {
+    let exe = std::env::current_exe().map_err(|e| format!("this executable: {e}"))?;
+    let out = std::process::Command::new(exe)
+        .args(["bench", "--memory-probe", w.name()])
+        .output()
+        .map_err(|e| format!("memory probe: {e}"))?;
+    let text = String::from_utf8_lossy(&out.stdout);
+    let mut it = text.split_whitespace();
+    match (it.next(), it.next(), it.next()) {
+        (Some("memory"), Some(peak), Some(fb)) if out.status.success() => Ok(Memory {
+            peak_bytes: peak
+                .parse()
+                .map_err(|_| format!("memory probe printed {text:?}"))?,
+            framebuffer_bytes: fb
+                .parse()
+                .map_err(|_| format!("memory probe printed {text:?}"))?,
+        }),
+        _ => Err(format!(
+            "memory probe failed: {}",
+            String::from_utf8_lossy(&out.stderr).trim()
+        )),
+    }
 }
 
 fn minigl_frame(
@@ -436,13 +524,9 @@ pub fn measure(args: &BenchArgs, mut note: impl FnMut(String)) -> Result<Vec<Row
                 };
                 match mesa_frame(w, &data, opts, frames) {
                     Ok((ms, img)) => {
-                        let default_threads = std::thread::available_parallelism()
-                            .map(|n| n.get())
-                            .unwrap_or(1);
                         let t = match (driver, threads) {
-                            (Driver::Softpipe, _) => 1,
-                            (_, Some(n)) => n as usize,
-                            (_, None) => default_threads,
+                            (Driver::Softpipe, _) => None,
+                            (_, n) => n.map(|n| n as usize),
                         };
                         if threads == Some(0) {
                             llvm = Some((ms, img.clone()));
@@ -463,12 +547,20 @@ pub fn measure(args: &BenchArgs, mut note: impl FnMut(String)) -> Result<Vec<Row
             vs_llvmpipe: llvm.as_ref().and_then(|(_, l)| diff(img, l)),
             vs_reference: diff(img, &reference),
             ratio: llvm.as_ref().map(|(l, _)| ms / l),
+            memory: None,
         };
         for &p in &profiles {
             let thread_counts: &[usize] = if p == Profile::Exact { &[1, 2] } else { &[1] };
             for &t in thread_counts {
                 let (ms, img) = minigl_frame(w, &data, p, t, args.frames);
-                rows.push(row("minigl", p.name().to_string(), t, ms, &img));
+                let mut r = row("minigl", p.name().to_string(), Some(t), ms, &img);
+                if w == Workload::W3 && p == Profile::Exact && t == 1 {
+                    match memory_in_child(w) {
+                        Ok(m) => r.memory = Some(m),
+                        Err(e) => note(format!("{}: {e}", w.name())),
+                    }
+                }
+                rows.push(r);
             }
         }
         for (name, t, ms, img) in &mesa_rows {
@@ -485,24 +577,67 @@ fn json_num(v: Option<f64>) -> String {
     }
 }
 
-/// The rows as one JSON array.
+/// The rows as one JSON array, one object per row: `workload`, `renderer`, `profile`
+/// (`null` for Mesa), `threads` (`null` for a driver's default), `ms_per_frame`,
+/// `max_diff`, `mean_diff` and `over2` against llvmpipe (`LP_NUM_THREADS=0`; `null`
+/// without it), the same against minigl's reference profile, the rate, the ratio to
+/// llvmpipe, and for the row whose memory was measured `memory_bytes` and
+/// `framebuffer_bytes`.
 pub fn to_json(rows: &[Row]) -> String {
+    let int = |v: Option<String>| v.unwrap_or_else(|| "null".to_string());
     let objs: Vec<String> = rows
         .iter()
         .map(|r| {
-            format!(
-                "{{\"workload\":\"{}\",\"renderer\":\"{}\",\"profile\":\"{}\",\"threads\":{},\"ms_per_frame\":{},\"max_diff\":{},\"mean_diff\":{}}}",
+            let profile = match r.profile.as_str() {
+                "-" => "null".to_string(),
+                p => format!("\"{p}\""),
+            };
+            let mut o = format!(
+                "{{\"workload\":\"{}\",\"renderer\":\"{}\",\"profile\":{profile},\"threads\":{},\
+                 \"ms_per_frame\":{},\"max_diff\":{},\"mean_diff\":{},\"over2\":{},\
+                 \"max_diff_reference\":{},\"mean_diff_reference\":{},\"rate\":{},\
+                 \"rate_unit\":\"{}\",\"ratio_vs_llvmpipe\":{}",
                 r.workload,
                 r.renderer,
-                r.profile,
-                r.threads,
+                int(r.threads.map(|t| t.to_string())),
                 json_num(Some(r.ms_per_frame)),
-                r.vs_llvmpipe.map_or("null".to_string(), |d| d.max.to_string()),
+                int(r.vs_llvmpipe.map(|d| d.max.to_string())),
                 json_num(r.vs_llvmpipe.map(|d| d.mean)),
-            )
+                int(r.vs_llvmpipe.map(|d| d.over2.to_string())),
+                int(r.vs_reference.map(|d| d.max.to_string())),
+                json_num(r.vs_reference.map(|d| d.mean)),
+                json_num(Some(r.rate.1)),
+                r.rate.0,
+                json_num(r.ratio),
+            );
+            if let Some(m) = r.memory {
+                o.push_str(&format!(
+                    ",\"memory_bytes\":{},\"framebuffer_bytes\":{}",
+                    m.peak_bytes, m.framebuffer_bytes
+                ));
+            }
+            o.push('}');
+            o
         })
         .collect();
     format!("[{}]", objs.join(",\n "))
+}
+
+/// The measured memory rows as lines under the table.
+pub fn memory_lines(rows: &[Row]) -> String {
+    rows.iter()
+        .filter_map(|r| {
+            let m = r.memory?;
+            Some(format!(
+                "{} memory: {:.1} MiB peak above the process before the context, {:.2}x the \
+                 {:.1} MiB framebuffer\n",
+                row_label(r),
+                m.peak_bytes as f64 / 1048576.0,
+                m.ratio(),
+                m.framebuffer_bytes as f64 / 1048576.0
+            ))
+        })
+        .collect()
 }
 
 /// The rows as a table.
@@ -531,7 +666,7 @@ pub fn to_table(rows: &[Row]) -> String {
             r.workload,
             r.renderer,
             r.profile,
-            r.threads,
+            threads_text(r.threads),
             r.ms_per_frame,
             r.rate.1,
             r.rate.0,
@@ -545,11 +680,20 @@ pub fn to_table(rows: &[Row]) -> String {
 
 /// `minigl bench`.
 pub fn run_bench(args: &BenchArgs) -> Result<ExitCode, String> {
+    if let Some(name) = &args.memory_probe {
+        let w = Workload::ALL
+            .into_iter()
+            .find(|w| w.name() == name)
+            .ok_or_else(|| format!("--memory-probe: unknown workload {name:?}"))?;
+        let m = memory_probe(w)?;
+        println!("memory {} {}", m.peak_bytes, m.framebuffer_bytes);
+        return Ok(ExitCode::SUCCESS);
+    }
     let rows = measure(args, |n| eprintln!("minigl bench: {n}"))?;
     if args.json {
         println!("{}", to_json(&rows));
     } else {
-        print!("{}", to_table(&rows));
+        print!("{}{}", to_table(&rows), memory_lines(&rows));
     }
     if let Some(dir) = &args.report {
         let files = write_report(dir, &rows)?;
@@ -612,8 +756,10 @@ pub fn row_label(r: &Row) -> String {
         s.push(' ');
         s.push_str(&r.profile);
     }
-    if r.renderer != "softpipe" {
-        s.push_str(&format!(" ×{}", r.threads));
+    match (r.renderer, r.threads) {
+        (_, Some(t)) => s.push_str(&format!(" ×{t}")),
+        ("llvmpipe", None) => s.push_str(" ×def"),
+        _ => {}
     }
     s
 }
@@ -761,7 +907,7 @@ pub fn to_csv(rows: &[Row]) -> String {
             r.workload,
             r.renderer,
             r.profile,
-            r.threads,
+            threads_text(r.threads),
             r.ms_per_frame,
             r.vs_llvmpipe.map_or(String::new(), |d| d.max.to_string()),
             r.vs_llvmpipe
@@ -815,7 +961,7 @@ pub fn to_html(rows: &[Row], png: &str) -> String {
             html_escape(r.workload),
             html_escape(r.renderer),
             html_escape(&r.profile),
-            r.threads,
+            threads_text(r.threads),
             r.ms_per_frame,
             r.rate.1,
             html_escape(r.rate.0),
@@ -824,7 +970,11 @@ pub fn to_html(rows: &[Row], png: &str) -> String {
             diff_cells(r.vs_reference),
         ));
     }
-    s.push_str("</table>\n<p>The rows as CSV: <a href=\"bench.csv\">bench.csv</a>.</p>\n</body>\n</html>\n");
+    s.push_str("</table>\n");
+    for line in memory_lines(rows).lines() {
+        s.push_str(&format!("<p>{}</p>\n", html_escape(line)));
+    }
+    s.push_str("<p>The rows as CSV: <a href=\"bench.csv\">bench.csv</a>.</p>\n</body>\n</html>\n");
     s
 }
 
@@ -871,7 +1021,7 @@ mod tests {
             workload: "W3",
             renderer: "minigl",
             profile: "exact".into(),
-            threads: 2,
+            threads: Some(2),
             ms_per_frame: 12.5,
             rate: ("Mpix/s", 1.0),
             vs_llvmpipe: Some(Diff {
@@ -881,8 +1031,19 @@ mod tests {
             }),
             vs_reference: None,
             ratio: None,
+            memory: Some(Memory {
+                peak_bytes: 9 << 20,
+                framebuffer_bytes: 8 << 20,
+            }),
         };
-        let j = to_json(&[r]);
+        let mesa = Row {
+            renderer: "llvmpipe",
+            profile: "-".into(),
+            threads: None,
+            memory: None,
+            ..r.clone()
+        };
+        let j = to_json(&[r, mesa]);
         for key in [
             "workload",
             "renderer",
@@ -895,5 +1056,16 @@ mod tests {
             assert!(j.contains(&format!("\"{key}\":")), "{key} in {j}");
         }
         assert!(j.starts_with('[') && j.ends_with(']'));
+        // Mesa rows: no profile, and a driver default is no thread count.
+        assert!(
+            j.contains("\"renderer\":\"llvmpipe\",\"profile\":null,\"threads\":null,"),
+            "{j}"
+        );
+        assert!(j.contains("\"profile\":\"exact\",\"threads\":2,"), "{j}");
+        assert!(
+            j.contains("\"memory_bytes\":9437184,\"framebuffer_bytes\":8388608}"),
+            "{j}"
+        );
+        assert_eq!(j.matches("memory_bytes").count(), 1, "{j}");
     }
 }

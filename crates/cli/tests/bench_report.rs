@@ -10,7 +10,7 @@ fn row(workload: &'static str, renderer: &'static str, profile: &str, ms: f64) -
         workload,
         renderer,
         profile: profile.to_string(),
-        threads: 1,
+        threads: Some(1),
         ms_per_frame: ms,
         rate: ("Mtri/s", 1.5),
         vs_llvmpipe: Some(Diff {
@@ -20,6 +20,7 @@ fn row(workload: &'static str, renderer: &'static str, profile: &str, ms: f64) -
         }),
         vs_reference: None,
         ratio: Some(ms / 10.0),
+        memory: None,
     }
 }
 
@@ -116,6 +117,10 @@ fn an_empty_table_still_makes_a_report() {
 fn labels_name_the_row() {
     let r = row("W2", "minigl", "exact", 3.0);
     assert_eq!(bench::row_label(&r), "W2 minigl exact ×1");
-    let s = row("W2", "softpipe", "-", 3.0);
+    let mut s = row("W2", "softpipe", "-", 3.0);
+    s.threads = None;
     assert_eq!(bench::row_label(&s), "W2 softpipe");
+    let mut l = row("W2", "llvmpipe", "-", 3.0);
+    l.threads = None;
+    assert_eq!(bench::row_label(&l), "W2 llvmpipe ×def");
 }

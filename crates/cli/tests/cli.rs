@@ -230,3 +230,25 @@ fn gen_corpus_check_sees_a_changed_file() {
     assert!(out.contains("extra.glt: no longer generated"), "{out}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn the_memory_probe_measures_the_framebuffer_in_a_process_of_its_own() {
+    let o = minigl(&["bench", "--memory-probe", "W3"], &repo());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    let fields: Vec<&str> = out.split_whitespace().collect();
+    assert_eq!(fields.len(), 3, "{out}");
+    assert_eq!(fields[0], "memory", "{out}");
+    let peak: u64 = fields[1].parse().unwrap();
+    let fb: u64 = fields[2].parse().unwrap();
+    // W3's 1024² context: RGBA8 colour and 32-bit depth words, every page touched.
+    assert_eq!(fb, 1024 * 1024 * 8);
+    assert!(peak >= fb * 9 / 10, "{out}");
+    let bad = minigl(&["bench", "--memory-probe", "W9"], &repo());
+    assert!(!bad.status.success());
+    assert!(
+        stderr(&bad).contains("unknown workload \"W9\""),
+        "{}",
+        stderr(&bad)
+    );
+}
