@@ -5,8 +5,8 @@
 //! The coverage-guided runs so far (issue 5; libFuzzer through cargo-fuzz with
 //! RUSTC_BOOTSTRAP=1): 60 s a target (glt 29 485 and 34 473 executions, scn 246 779,
 //! des 10 823), then 180 s a target with debug assertions (glt 106 645, scn 590 863,
-//! des 143 343)
-//! found no crash. The inputs below are the ones the extreme-case work found wrong
+//! des 143 343), then 120 s a target after the lecture's single-precision checks (glt
+//! 43 108, scn 398 766, des 75 279) found no crash. The inputs below are the ones the extreme-case work found wrong
 //! (wrong pixels or errors, not panics) at the same entry points, kept so that the
 //! fuzz harness keeps replaying them.
 
