@@ -455,7 +455,7 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                 z.a0 += z_offset;
                 let Some(cov) = cov else { return };
                 match ds.shading {
-                    Shading::Flat => self.fill(&cov, &z, &Flat(flat.unwrap_or_default())),
+                    Shading::Flat => self.fill(&cov, &z, &Flat::new(flat.unwrap_or_default())),
                     Shading::Phong => {
                         let Some(lights) = ds.lights.as_ref() else {
                             return;
@@ -540,7 +540,11 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                                     },
                                 );
                             } else {
-                                self.fill(&cov, &z, &per(cols));
+                                let shader = per(cols);
+                                match shader.constant() {
+                                    Some(c) => self.fill(&cov, &z, &Flat::new(c)),
+                                    None => self.fill(&cov, &z, &shader),
+                                }
                             }
                         } else {
                             let aff = |c: [[f32; 3]; 4]| Affine(c.map(|a| basis.plane(a)));
@@ -554,7 +558,11 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                                     },
                                 );
                             } else {
-                                self.fill(&cov, &z, &aff(cols));
+                                let shader = aff(cols);
+                                match shader.constant() {
+                                    Some(c) => self.fill(&cov, &z, &Flat::new(c)),
+                                    None => self.fill(&cov, &z, &shader),
+                                }
                             }
                         }
                     }

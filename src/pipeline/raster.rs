@@ -60,17 +60,33 @@ impl RowPlane {
     }
 }
 
-/// One colour for the whole primitive (flat shading, or equal vertex colours).
+/// One colour for the whole primitive (flat shading, or equal vertex colours), packed
+/// once per primitive rather than once per row.
 #[derive(Clone, Copy, Debug)]
-pub struct Flat(pub [f32; 4]);
+pub struct Flat {
+    /// The colour.
+    color: [f32; 4],
+    /// `pack_color(color)`.
+    packed: u32,
+}
+impl Flat {
+    /// The shader that gives every pixel `color`.
+    #[inline]
+    pub fn new(color: [f32; 4]) -> Flat {
+        Flat {
+            color,
+            packed: pack_color(color),
+        }
+    }
+}
 impl Shader for Flat {
     #[inline(always)]
     fn color(&self, _x: f32, _y: f32) -> [f32; 4] {
-        self.0
+        self.color
     }
     #[inline(always)]
     fn span(&self, _x0: i64, _y: f32, out: &mut [u32]) {
-        out.fill(pack_color(self.0));
+        out.fill(self.packed);
     }
 }
 
@@ -135,6 +151,31 @@ impl Shader for Perspective {
                 c[3].at(x) * w,
             ]);
         }
+    }
+}
+
+impl Perspective {
+    /// The colour every pixel gets when the colour and `1 / w` planes are constant
+    /// (zero gradients: equal vertex colours and depths of an orthographic triangle),
+    /// `None` otherwise. Exact: with finite pixel coordinates `dx x` and `dy y` are
+    /// signed zeros, so each plane evaluates to its `a0` (a zero `a0` may change sign,
+    /// which packing clamps away), and `1 / w` with a non-zero `a0` is `a0` exactly.
+    pub fn constant(&self) -> Option<[f32; 4]> {
+        let flat = |p: &Plane| p.dx == 0.0 && p.dy == 0.0;
+        if self.inv_w.a0 == 0.0 || !flat(&self.inv_w) || !self.color.iter().all(flat) {
+            return None;
+        }
+        let w = 1.0 / self.inv_w.a0;
+        Some(self.color.map(|p| p.a0 * w))
+    }
+}
+
+impl Affine {
+    /// The colour every pixel gets when all four planes have zero gradients (equal
+    /// vertex colours), `None` otherwise; exact as [`Perspective::constant`].
+    pub fn constant(&self) -> Option<[f32; 4]> {
+        let flat = |p: &Plane| p.dx == 0.0 && p.dy == 0.0;
+        self.0.iter().all(flat).then(|| self.0.map(|p| p.a0))
     }
 }
 
@@ -553,7 +594,6 @@ fn fill_small<S: Shader, D: DepthTest, B: Blend>(
     let (s0, s1, s2) = (e0.step_x, e1.step_x, e2.step_x);
     let mut zbuf = [0u32; SMALL];
     let mut cbuf = [0u32; SMALL];
-    let mut wbuf = [0u32; SMALL];
     let mut left = [
         e0.at(cov.x0, cov.y0),
         e1.at(cov.x0, cov.y0),
@@ -594,7 +634,7 @@ fn fill_small<S: Shader, D: DepthTest, B: Blend>(
         span_depth::<D>(&zr, lo, zs);
         let cs = &mut cbuf[..n];
         shader.span(lo, fy, cs);
-        write_words::<D, B>(target, zs, cs, depth, color, &mut wbuf[..n]);
+        write_words::<D, B>(target, zs, cs, depth, color);
     }
 }
 
@@ -615,7 +655,8 @@ fn span_depth<D: DepthTest>(zr: &RowPlane, x: i64, zs: &mut [u32]) {
     }
 }
 
-/// [`write`] to RGBA8 bytes, through `words` (one per pixel) when they are not aligned.
+/// [`write`] to RGBA8 bytes (at most [`CHUNK`] pixels), through a word buffer (one per
+/// pixel) when they are not aligned.
 #[inline(always)]
 fn write_words<D: DepthTest, B: Blend>(
     target: &Target<B>,
@@ -623,12 +664,14 @@ fn write_words<D: DepthTest, B: Blend>(
     cs: &[u32],
     depth: &mut [u32],
     color: &mut [u8],
-    words: &mut [u32],
 ) {
     match bytemuck::try_cast_slice_mut::<u8, u32>(color) {
         Ok(w) => write::<D, B>(target, zs, cs, depth, w),
         Err(_) => {
-            // Unaligned colour storage: through a word buffer.
+            // Unaligned colour storage (never for a `Framebuffer`'s own storage): through
+            // a word buffer, zeroed only on this path.
+            let mut buf = [0u32; CHUNK];
+            let words = &mut buf[..(color.len() / 4).min(CHUNK)];
             for (w, px) in words.iter_mut().zip(color.chunks_exact(4)) {
                 *w = u32::from_ne_bytes([px[0], px[1], px[2], px[3]]);
             }
@@ -651,7 +694,6 @@ fn fill_rows<S: Shader, D: DepthTest, B: Blend>(
     let edges = &cov.edges;
     let mut zbuf = [0u32; CHUNK];
     let mut cbuf = [0u32; CHUNK];
-    let mut wbuf = [0u32; CHUNK];
     for y in cov.y0..=cov.y1 {
         let Some((color_row, depth_row)) = rows.row(y) else {
             continue;
@@ -677,7 +719,7 @@ fn fill_rows<S: Shader, D: DepthTest, B: Blend>(
             span_depth::<D>(&zr, x, zs);
             let cs = &mut cbuf[..n];
             shader.span(x, fy, cs);
-            write_words::<D, B>(target, zs, cs, depth, color, &mut wbuf[..n]);
+            write_words::<D, B>(target, zs, cs, depth, color);
             x += n as i64;
         }
     }
