@@ -600,20 +600,13 @@ fn fill_small<S: Shader, D: DepthTest, B: Blend>(
         e2.at(cov.x0, cov.y0),
     ];
     for y in cov.y0..=cov.y1 {
-        let [mut c0, mut c1, mut c2] = left;
+        let [c0, c1, c2] = left;
         left = [
             left[0] + e0.step_y,
             left[1] + e1.step_y,
             left[2] + e2.step_y,
         ];
-        let mut x = cov.x0;
-        while x <= cov.x1 && (c0 | c1 | c2) < 0 {
-            (c0, c1, c2, x) = (c0 + s0, c1 + s1, c2 + s2, x + 1);
-        }
-        let lo = x;
-        while x <= cov.x1 && (c0 | c1 | c2) >= 0 {
-            (c0, c1, c2, x) = (c0 + s0, c1 + s1, c2 + s2, x + 1);
-        }
+        let (lo, x) = step_span([c0, c1, c2], [s0, s1, s2], cov.x0, cov.x1);
         if x == lo || lo < 0 {
             continue;
         }
@@ -636,6 +629,33 @@ fn fill_small<S: Shader, D: DepthTest, B: Blend>(
         shader.span(lo, fy, cs);
         write_words::<D, B>(target, zs, cs, depth, color);
     }
+}
+
+/// The covered run `lo..end` of pixels `x0..=x1` of one row of a narrow box, from the
+/// edge values `c` at `x0` and their steps `s` per pixel (the covered run of a convex
+/// triangle is contiguous; an empty run has `lo == end`).
+///
+/// One loop with the run's start as state, rather than a loop to the start and a loop
+/// to the end: LLVM vectorizes such early-exit loops for long rows, and hoists that
+/// path's per-lane step multiples into every triangle's setup, which for the few pixels
+/// of a small triangle cost more than the whole scan.
+#[inline(always)]
+fn step_span(c: [i64; 3], s: [i64; 3], x0: i64, x1: i64) -> (i64, i64) {
+    let [mut c0, mut c1, mut c2] = c;
+    let none = x1 + 1;
+    let mut lo = none;
+    let mut x = x0;
+    while x <= x1 {
+        if (c0 | c1 | c2) >= 0 {
+            if lo == none {
+                lo = x;
+            }
+        } else if lo != none {
+            break;
+        }
+        (c0, c1, c2, x) = (c0 + s[0], c1 + s[1], c2 + s[2], x + 1);
+    }
+    (lo, x)
 }
 
 /// The fixed-point depths of the row pixels `x ..= x + zs.len() - 1` (nothing to do when
