@@ -34,6 +34,13 @@ pub trait Shader {
             *o = pack_color(self.color((x0 as i32 + i as i32) as f32, y));
         }
     }
+
+    /// The packed colour of every pixel when it is the same for the whole primitive
+    /// (what [`Shader::span`] then writes everywhere), `None` when it may vary.
+    #[inline(always)]
+    fn uniform(&self) -> Option<u32> {
+        None
+    }
 }
 
 /// A plane evaluated along one row: `(a0 + dx x) + dy y` with `dy y` fixed, in the
@@ -87,6 +94,10 @@ impl Shader for Flat {
     #[inline(always)]
     fn span(&self, _x0: i64, _y: f32, out: &mut [u32]) {
         out.fill(self.packed);
+    }
+    #[inline(always)]
+    fn uniform(&self) -> Option<u32> {
+        Some(self.packed)
     }
 }
 
@@ -594,6 +605,18 @@ fn fill_small<S: Shader, D: DepthTest, B: Blend>(
     let (s0, s1, s2) = (e0.step_x, e1.step_x, e2.step_x);
     let mut zbuf = [0u32; SMALL];
     let mut cbuf = [0u32; SMALL];
+    // A depth plane with zero gradients gives every pixel `depth_to_fixed(a0)` (`dx x`
+    // and `dy y` are signed zeros, which only the clamp in `depth_to_fixed` can see), and
+    // a uniform shader one packed colour: both buffers are then filled once per triangle
+    // instead of once per row.
+    let z_uniform = D::ENABLED && z.dx == 0.0 && z.dy == 0.0;
+    if z_uniform {
+        zbuf.fill(depth_to_fixed(z.a0));
+    }
+    let c_uniform = shader.uniform();
+    if let Some(c) = c_uniform {
+        cbuf.fill(c);
+    }
     let mut left = [
         e0.at(cov.x0, cov.y0),
         e1.at(cov.x0, cov.y0),
@@ -624,9 +647,13 @@ fn fill_small<S: Shader, D: DepthTest, B: Blend>(
         let fy = y as f32;
         let zr = RowPlane::new(z, fy);
         let zs = &mut zbuf[..n];
-        span_depth::<D>(&zr, lo, zs);
+        if !z_uniform {
+            span_depth::<D>(&zr, lo, zs);
+        }
         let cs = &mut cbuf[..n];
-        shader.span(lo, fy, cs);
+        if c_uniform.is_none() {
+            shader.span(lo, fy, cs);
+        }
         write_words::<D, B>(target, zs, cs, depth, color);
     }
 }
