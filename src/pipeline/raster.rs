@@ -171,6 +171,7 @@ impl Perspective {
     /// `None` otherwise. Exact: with finite pixel coordinates `dx x` and `dy y` are
     /// signed zeros, so each plane evaluates to its `a0` (a zero `a0` may change sign,
     /// which packing clamps away), and `1 / w` with a non-zero `a0` is `a0` exactly.
+    #[inline]
     pub fn constant(&self) -> Option<[f32; 4]> {
         let flat = |p: &Plane| p.dx == 0.0 && p.dy == 0.0;
         if self.inv_w.a0 == 0.0 || !flat(&self.inv_w) || !self.color.iter().all(flat) {
@@ -184,6 +185,7 @@ impl Perspective {
 impl Affine {
     /// The colour every pixel gets when all four planes have zero gradients (equal
     /// vertex colours), `None` otherwise; exact as [`Perspective::constant`].
+    #[inline]
     pub fn constant(&self) -> Option<[f32; 4]> {
         let flat = |p: &Plane| p.dx == 0.0 && p.dy == 0.0;
         self.0.iter().all(flat).then(|| self.0.map(|p| p.a0))
@@ -445,6 +447,25 @@ impl<'s, 'a> Rows<'s, 'a> {
         (s0..=s1.min(self.stripes.len().saturating_sub(1))).any(|s| self.stripes[s].is_some())
     }
 
+    /// Colour (RGBA8) and depth of the `n` pixels from column `x` of row `y`, or `None`
+    /// when the row is not writable here or the pixels leave it: the sub-slices of
+    /// [`Rows::row`], found with one bounds check each instead of two.
+    #[inline]
+    fn span(&mut self, y: i64, x: usize, n: usize) -> Option<(&mut [u8], &mut [u32])> {
+        let y = usize::try_from(y).ok()?;
+        let w = self.width;
+        if x.checked_add(n)? > w {
+            return None;
+        }
+        let local = y & ((1usize << self.shift) - 1);
+        let (c, d) = self.stripes.get_mut(y >> self.shift)?.as_mut()?;
+        let start = local * w + x;
+        Some((
+            c.get_mut(start * 4..(start + n) * 4)?,
+            d.get_mut(start..start + n)?,
+        ))
+    }
+
     /// Colour (RGBA8) and depth of row `y`, or `None` when it is not writable here.
     #[inline]
     fn row(&mut self, y: i64) -> Option<(&mut [u8], &mut [u32])> {
@@ -633,15 +654,8 @@ fn fill_small<S: Shader, D: DepthTest, B: Blend>(
         if x == lo || lo < 0 {
             continue;
         }
-        let Some((color_row, depth_row)) = rows.row(y) else {
-            continue;
-        };
         let n = (x - lo) as usize;
-        let xs = lo as usize;
-        let (Some(depth), Some(color)) = (
-            depth_row.get_mut(xs..xs + n),
-            color_row.get_mut(xs * 4..(xs + n) * 4),
-        ) else {
+        let Some((color, depth)) = rows.span(y, lo as usize, n) else {
             continue;
         };
         let fy = y as f32;
