@@ -34,6 +34,13 @@ pub trait Shader {
             *o = pack_color(self.color((x0 as i32 + i as i32) as f32, y));
         }
     }
+
+    /// The packed colour of every pixel when it is the same for the whole primitive
+    /// (what [`Shader::span`] then writes everywhere), `None` when it may vary.
+    #[inline(always)]
+    fn uniform(&self) -> Option<u32> {
+        None
+    }
 }
 
 /// A plane evaluated along one row: `(a0 + dx x) + dy y` with `dy y` fixed, in the
@@ -60,17 +67,37 @@ impl RowPlane {
     }
 }
 
-/// One colour for the whole primitive (flat shading, or equal vertex colours).
+/// One colour for the whole primitive (flat shading, or equal vertex colours), packed
+/// once per primitive rather than once per row.
 #[derive(Clone, Copy, Debug)]
-pub struct Flat(pub [f32; 4]);
+pub struct Flat {
+    /// The colour.
+    color: [f32; 4],
+    /// `pack_color(color)`.
+    packed: u32,
+}
+impl Flat {
+    /// The shader that gives every pixel `color`.
+    #[inline]
+    pub fn new(color: [f32; 4]) -> Flat {
+        Flat {
+            color,
+            packed: pack_color(color),
+        }
+    }
+}
 impl Shader for Flat {
     #[inline(always)]
     fn color(&self, _x: f32, _y: f32) -> [f32; 4] {
-        self.0
+        self.color
     }
     #[inline(always)]
     fn span(&self, _x0: i64, _y: f32, out: &mut [u32]) {
-        out.fill(pack_color(self.0));
+        out.fill(self.packed);
+    }
+    #[inline(always)]
+    fn uniform(&self) -> Option<u32> {
+        Some(self.packed)
     }
 }
 
@@ -135,6 +162,33 @@ impl Shader for Perspective {
                 c[3].at(x) * w,
             ]);
         }
+    }
+}
+
+impl Perspective {
+    /// The colour every pixel gets when the colour and `1 / w` planes are constant
+    /// (zero gradients: equal vertex colours and depths of an orthographic triangle),
+    /// `None` otherwise. Exact: with finite pixel coordinates `dx x` and `dy y` are
+    /// signed zeros, so each plane evaluates to its `a0` (a zero `a0` may change sign,
+    /// which packing clamps away), and `1 / w` with a non-zero `a0` is `a0` exactly.
+    #[inline]
+    pub fn constant(&self) -> Option<[f32; 4]> {
+        let flat = |p: &Plane| p.dx == 0.0 && p.dy == 0.0;
+        if self.inv_w.a0 == 0.0 || !flat(&self.inv_w) || !self.color.iter().all(flat) {
+            return None;
+        }
+        let w = 1.0 / self.inv_w.a0;
+        Some(self.color.map(|p| p.a0 * w))
+    }
+}
+
+impl Affine {
+    /// The colour every pixel gets when all four planes have zero gradients (equal
+    /// vertex colours), `None` otherwise; exact as [`Perspective::constant`].
+    #[inline]
+    pub fn constant(&self) -> Option<[f32; 4]> {
+        let flat = |p: &Plane| p.dx == 0.0 && p.dy == 0.0;
+        self.0.iter().all(flat).then(|| self.0.map(|p| p.a0))
     }
 }
 
@@ -393,6 +447,25 @@ impl<'s, 'a> Rows<'s, 'a> {
         (s0..=s1.min(self.stripes.len().saturating_sub(1))).any(|s| self.stripes[s].is_some())
     }
 
+    /// Colour (RGBA8) and depth of the `n` pixels from column `x` of row `y`, or `None`
+    /// when the row is not writable here or the pixels leave it: the sub-slices of
+    /// [`Rows::row`], found with one bounds check each instead of two.
+    #[inline]
+    fn span(&mut self, y: i64, x: usize, n: usize) -> Option<(&mut [u8], &mut [u32])> {
+        let y = usize::try_from(y).ok()?;
+        let w = self.width;
+        if x.checked_add(n)? > w {
+            return None;
+        }
+        let local = y & ((1usize << self.shift) - 1);
+        let (c, d) = self.stripes.get_mut(y >> self.shift)?.as_mut()?;
+        let start = local * w + x;
+        Some((
+            c.get_mut(start * 4..(start + n) * 4)?,
+            d.get_mut(start..start + n)?,
+        ))
+    }
+
     /// Colour (RGBA8) and depth of row `y`, or `None` when it is not writable here.
     #[inline]
     fn row(&mut self, y: i64) -> Option<(&mut [u8], &mut [u32])> {
@@ -553,49 +626,77 @@ fn fill_small<S: Shader, D: DepthTest, B: Blend>(
     let (s0, s1, s2) = (e0.step_x, e1.step_x, e2.step_x);
     let mut zbuf = [0u32; SMALL];
     let mut cbuf = [0u32; SMALL];
-    let mut wbuf = [0u32; SMALL];
+    // A depth plane with zero gradients gives every pixel `depth_to_fixed(a0)` (`dx x`
+    // and `dy y` are signed zeros, which only the clamp in `depth_to_fixed` can see), and
+    // a uniform shader one packed colour: both buffers are then filled once per triangle
+    // instead of once per row.
+    let z_uniform = D::ENABLED && z.dx == 0.0 && z.dy == 0.0;
+    if z_uniform {
+        zbuf.fill(depth_to_fixed(z.a0));
+    }
+    let c_uniform = shader.uniform();
+    if let Some(c) = c_uniform {
+        cbuf.fill(c);
+    }
     let mut left = [
         e0.at(cov.x0, cov.y0),
         e1.at(cov.x0, cov.y0),
         e2.at(cov.x0, cov.y0),
     ];
     for y in cov.y0..=cov.y1 {
-        let [mut c0, mut c1, mut c2] = left;
+        let [c0, c1, c2] = left;
         left = [
             left[0] + e0.step_y,
             left[1] + e1.step_y,
             left[2] + e2.step_y,
         ];
-        let mut x = cov.x0;
-        while x <= cov.x1 && (c0 | c1 | c2) < 0 {
-            (c0, c1, c2, x) = (c0 + s0, c1 + s1, c2 + s2, x + 1);
-        }
-        let lo = x;
-        while x <= cov.x1 && (c0 | c1 | c2) >= 0 {
-            (c0, c1, c2, x) = (c0 + s0, c1 + s1, c2 + s2, x + 1);
-        }
+        let (lo, x) = step_span([c0, c1, c2], [s0, s1, s2], cov.x0, cov.x1);
         if x == lo || lo < 0 {
             continue;
         }
-        let Some((color_row, depth_row)) = rows.row(y) else {
-            continue;
-        };
         let n = (x - lo) as usize;
-        let xs = lo as usize;
-        let (Some(depth), Some(color)) = (
-            depth_row.get_mut(xs..xs + n),
-            color_row.get_mut(xs * 4..(xs + n) * 4),
-        ) else {
+        let Some((color, depth)) = rows.span(y, lo as usize, n) else {
             continue;
         };
         let fy = y as f32;
         let zr = RowPlane::new(z, fy);
         let zs = &mut zbuf[..n];
-        span_depth::<D>(&zr, lo, zs);
+        if !z_uniform {
+            span_depth::<D>(&zr, lo, zs);
+        }
         let cs = &mut cbuf[..n];
-        shader.span(lo, fy, cs);
-        write_words::<D, B>(target, zs, cs, depth, color, &mut wbuf[..n]);
+        if c_uniform.is_none() {
+            shader.span(lo, fy, cs);
+        }
+        write_words::<D, B>(target, zs, cs, depth, color);
     }
+}
+
+/// The covered run `lo..end` of pixels `x0..=x1` of one row of a narrow box, from the
+/// edge values `c` at `x0` and their steps `s` per pixel (the covered run of a convex
+/// triangle is contiguous; an empty run has `lo == end`).
+///
+/// One loop with the run's start as state, rather than a loop to the start and a loop
+/// to the end: LLVM vectorizes such early-exit loops for long rows, and hoists that
+/// path's per-lane step multiples into every triangle's setup, which for the few pixels
+/// of a small triangle cost more than the whole scan.
+#[inline(always)]
+fn step_span(c: [i64; 3], s: [i64; 3], x0: i64, x1: i64) -> (i64, i64) {
+    let [mut c0, mut c1, mut c2] = c;
+    let none = x1 + 1;
+    let mut lo = none;
+    let mut x = x0;
+    while x <= x1 {
+        if (c0 | c1 | c2) >= 0 {
+            if lo == none {
+                lo = x;
+            }
+        } else if lo != none {
+            break;
+        }
+        (c0, c1, c2, x) = (c0 + s[0], c1 + s[1], c2 + s[2], x + 1);
+    }
+    (lo, x)
 }
 
 /// The fixed-point depths of the row pixels `x ..= x + zs.len() - 1` (nothing to do when
@@ -615,7 +716,8 @@ fn span_depth<D: DepthTest>(zr: &RowPlane, x: i64, zs: &mut [u32]) {
     }
 }
 
-/// [`write`] to RGBA8 bytes, through `words` (one per pixel) when they are not aligned.
+/// [`write`] to RGBA8 bytes (at most [`CHUNK`] pixels), through a word buffer (one per
+/// pixel) when they are not aligned.
 #[inline(always)]
 fn write_words<D: DepthTest, B: Blend>(
     target: &Target<B>,
@@ -623,12 +725,14 @@ fn write_words<D: DepthTest, B: Blend>(
     cs: &[u32],
     depth: &mut [u32],
     color: &mut [u8],
-    words: &mut [u32],
 ) {
     match bytemuck::try_cast_slice_mut::<u8, u32>(color) {
         Ok(w) => write::<D, B>(target, zs, cs, depth, w),
         Err(_) => {
-            // Unaligned colour storage: through a word buffer.
+            // Unaligned colour storage (never for a `Framebuffer`'s own storage): through
+            // a word buffer, zeroed only on this path.
+            let mut buf = [0u32; CHUNK];
+            let words = &mut buf[..(color.len() / 4).min(CHUNK)];
             for (w, px) in words.iter_mut().zip(color.chunks_exact(4)) {
                 *w = u32::from_ne_bytes([px[0], px[1], px[2], px[3]]);
             }
@@ -651,7 +755,6 @@ fn fill_rows<S: Shader, D: DepthTest, B: Blend>(
     let edges = &cov.edges;
     let mut zbuf = [0u32; CHUNK];
     let mut cbuf = [0u32; CHUNK];
-    let mut wbuf = [0u32; CHUNK];
     for y in cov.y0..=cov.y1 {
         let Some((color_row, depth_row)) = rows.row(y) else {
             continue;
@@ -677,7 +780,7 @@ fn fill_rows<S: Shader, D: DepthTest, B: Blend>(
             span_depth::<D>(&zr, x, zs);
             let cs = &mut cbuf[..n];
             shader.span(x, fy, cs);
-            write_words::<D, B>(target, zs, cs, depth, color, &mut wbuf[..n]);
+            write_words::<D, B>(target, zs, cs, depth, color);
             x += n as i64;
         }
     }
