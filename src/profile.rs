@@ -4,19 +4,41 @@
 //! [`Context::set_profile`]) and on the command line (`minigl ... --profile exact|fast|reference`).
 //! Coverage (which pixels a primitive touches: fixed-point snapping, fill rule, clipping)
 //! and depth values are the same in every profile; the profiles differ in how colour
-//! is interpolated across filled triangles:
+//! is interpolated across filled triangles and in how much work that takes:
 //!
 //! - [`Profile::Exact`] (the default) reproduces Mesa llvmpipe byte for byte: colour is
 //!   interpolated perspective-correctly in single precision (`c/w` and `1/w` planes,
 //!   one division per pixel), each plane evaluated as `(a0 + dx x) + dy y` at every
 //!   pixel and rounded half to even to 8 bits. (Where `1/w` is constant, as under
 //!   `glOrtho`, the division is done once per row: the same bits.)
-//! - [`Profile::Fast`] takes the cheapest choices GL 1.5 still permits: colour (and
-//!   line attributes) are interpolated linearly in window space, as
-//!   `GL_PERSPECTIVE_CORRECTION_HINT` = `GL_FASTEST` allows (section 5.6), which saves
-//!   the per-pixel division and the `c/w` multiplications under a perspective
-//!   projection. Under `glOrtho` (constant `w`) Exact already skips that work, so Fast
-//!   and Exact then cost and draw the same.
+//! - [`Profile::Fast`] takes the cheapest choices GL 1.5 still permits. Coverage and
+//!   depth values stay those of Exact (same snapping to 8 subpixel bits, same fill rule,
+//!   same per-pixel depth plane and 24-bit rounding), so shared edges are hit exactly
+//!   once and depth tests order fragments exactly as in Exact. What changes:
+//!   - Colour (and line attributes) are interpolated linearly in window space, as
+//!     `GL_PERSPECTIVE_CORRECTION_HINT` = `GL_FASTEST` allows (GL 1.5 section 5.6),
+//!     which saves the per-pixel division and the `c/w` multiplications under a
+//!     perspective projection. (Where `w` is constant, as under `glOrtho` or an
+//!     identity projection, this alone draws what Exact draws.)
+//!   - Smooth colour on filled triangles is stepped along each row's span in fixed
+//!     point (`pipeline::fast::FixedAffine`: 8 bits of colour and
+//!     `pipeline::fast::COLOR_FRAC_BITS` = 16 fraction bits, one plane evaluation per
+//!     span and channel, then one integer addition per pixel and channel, ties rounded
+//!     up) instead of evaluating a float plane at every pixel; GL 1.5 section 3.5.1
+//!     requires only that colour be interpolated approximately as equation 3.6
+//!     (section 3.5.1's "approximately", and section 5.6's `GL_FASTEST`). Spans whose
+//!     ends leave the 8-bit range are clamped per pixel as Exact clamps.
+//!   - A triangle whose vertices have equal colours is filled with that one colour
+//!     (what its zero-gradient planes evaluate to: no change in the result).
+//!   - Spans are processed in one fused loop (colour, depth test, blend, writes) and
+//!     small one-colour triangles in one scalar loop per row, without staging buffers
+//!     (an implementation choice: the same fragments and operations, section 4.1).
+//!
+//!   Error bound: where `w` is constant (screen-linear in both profiles), every
+//!   channel of every pixel is within `pipeline::fast::MAX_COLOR_ERROR` = 1 of Exact
+//!   (measured on the bench: W3 max 1, mean 0.003). Under a perspective projection the
+//!   screen-linear interpolation itself differs more (bounded at 64 by the
+//!   `profiles_differ_only_slightly_in_colour` test scene).
 //! - [`Profile::Reference`] is a yardstick, not a renderer to match: colour planes are
 //!   set up and evaluated per pixel in double precision, perspective-correctly, and
 //!   rounded once at the end. Its distance to Exact and to Mesa measures the rounding
@@ -33,7 +55,7 @@ pub enum Profile {
     /// Byte-identical to Mesa llvmpipe (the default).
     #[default]
     Exact,
-    /// The cheapest interpolation GL permits (screen-linear colour).
+    /// The cheapest interpolation GL permits (screen-linear colour stepped in fixed point).
     Fast,
     /// Double-precision colour interpolation: a yardstick for the others' error.
     Reference,
@@ -217,6 +239,74 @@ mod tests {
             scene(1, Profile::Fast).0,
             "fast really interpolates differently"
         );
+    }
+
+    /// Smooth, depth-tested triangles (some blended, some wider than a row chunk, some
+    /// tiny and one-coloured) under `glOrtho`, where `w` is constant, over 256².
+    fn ortho_scene(profile: Profile, blend: bool) -> (Vec<u8>, Vec<u32>) {
+        use crate::gl::*;
+        use crate::Gl;
+        let mut c = Context::with_profile(256, 256, profile).unwrap();
+        c.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        c.enable(GL_DEPTH_TEST);
+        c.depth_func(GL_LEQUAL);
+        c.matrix_mode(GL_PROJECTION);
+        c.ortho(0.0, 256.0, 0.0, 256.0, -1.0, 1.0);
+        c.matrix_mode(GL_MODELVIEW);
+        let mut seed = 5u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 40) as f32 / (1u64 << 24) as f32
+        };
+        for i in 0..120 {
+            if blend && i == 60 {
+                c.enable(GL_BLEND);
+                c.blend_func(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+            }
+            let size = if i % 3 == 0 { 8.0 } else { 300.0 };
+            let (x, y) = (rnd() * 256.0, rnd() * 256.0);
+            let uniform = i % 5 == 0;
+            let base = [rnd(), rnd(), rnd(), rnd()];
+            c.begin(GL_TRIANGLES);
+            for _ in 0..3 {
+                if uniform {
+                    c.color4f(base[0], base[1], base[2], base[3]);
+                } else {
+                    c.color4f(rnd(), rnd(), rnd(), rnd());
+                }
+                c.vertex3f(
+                    x + (rnd() - 0.5) * size,
+                    y + (rnd() - 0.5) * size,
+                    rnd() - 0.5,
+                );
+            }
+            c.end();
+        }
+        (c.color_buffer().to_vec(), c.depth_buffer().to_vec())
+    }
+
+    #[test]
+    fn fast_is_within_one_step_of_exact_where_w_is_constant() {
+        use crate::pipeline::fast::{MAX_BLENDED_COLOR_ERROR, MAX_COLOR_ERROR};
+        for (blend, bound) in [(false, MAX_COLOR_ERROR), (true, MAX_BLENDED_COLOR_ERROR)] {
+            let exact = ortho_scene(Profile::Exact, blend);
+            let fast = ortho_scene(Profile::Fast, blend);
+            assert_eq!(exact.1, fast.1, "depth is profile-independent");
+            let max = exact
+                .0
+                .iter()
+                .zip(&fast.0)
+                .map(|(a, b)| a.abs_diff(*b))
+                .max()
+                .unwrap_or(0);
+            assert!(max <= bound, "blend {blend}: max colour difference {max}");
+            assert!(
+                exact.0.chunks(4).filter(|p| p[..3] != [0, 0, 0]).count() > 30_000,
+                "scene draws pixels"
+            );
+        }
     }
 
     #[test]

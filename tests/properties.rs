@@ -1,7 +1,7 @@
 //! Invariants of the pipeline as property tests (GL 1.5 Appendix A and section 3.5.1).
 
 use minigl::gl::*;
-use minigl::{Context, Gl};
+use minigl::{Context, Gl, Profile};
 use proptest::prelude::*;
 
 const N: u32 = 48;
@@ -23,6 +23,17 @@ fn counting(gl: &mut Context) {
     gl.color4ub(1, 0, 0, 0);
 }
 
+/// Either rendering profile whose coverage must be watertight: `exact` and `fast`.
+fn any_profile() -> impl Strategy<Value = Profile> {
+    prop_oneof![Just(Profile::Exact), Just(Profile::Fast)]
+}
+
+/// A counting colour (red 1/255) whose green varies with `k`, so that smooth shading
+/// interpolates a colour (the `fast` profile's fixed-point path) while red still counts.
+fn counting_vertex_colour(gl: &mut Context, k: usize) {
+    gl.color4ub(1, (k * 37 % 256) as u8, 0, 0);
+}
+
 fn hits(gl: &Context) -> Vec<u8> {
     gl.color_buffer().chunks(4).map(|p| p[0]).collect()
 }
@@ -34,8 +45,9 @@ proptest! {
     /// including where it is clipped by the window edges.
     #[test]
     fn shared_edges_are_watertight(jitter in proptest::collection::vec((-0.3f32..0.3, -0.3f32..0.3), 49),
-                                   offset in (-12.0f32..12.0, -12.0f32..12.0)) {
-        let mut gl = Context::new(N, N).unwrap();
+                                   offset in (-12.0f32..12.0, -12.0f32..12.0),
+                                   profile in any_profile()) {
+        let mut gl = Context::with_profile(N, N, profile).unwrap();
         setup_2d(&mut gl);
         counting(&mut gl);
         let step = 9.0f32;
@@ -55,7 +67,8 @@ proptest! {
         for i in 0..6 {
             for j in 0..6 {
                 let (a, b, c, d) = (p(i, j), p(i + 1, j), p(i + 1, j + 1), p(i, j + 1));
-                for v in [a, b, c, a, c, d] {
+                for (k, v) in [a, b, c, a, c, d].into_iter().enumerate() {
+                    counting_vertex_colour(&mut gl, i * 7 + j + k);
                     gl.vertex2f(v.0, v.1);
                 }
             }
@@ -79,13 +92,15 @@ proptest! {
 
     /// A fan around a centre that walks off screen covers every pixel it spans once.
     #[test]
-    fn fans_are_watertight(cx in -20.0f32..68.0, cy in -20.0f32..68.0, n in 3usize..40, r in 5.0f32..80.0) {
-        let mut gl = Context::new(N, N).unwrap();
+    fn fans_are_watertight(cx in -20.0f32..68.0, cy in -20.0f32..68.0, n in 3usize..40, r in 5.0f32..80.0,
+                           profile in any_profile()) {
+        let mut gl = Context::with_profile(N, N, profile).unwrap();
         setup_2d(&mut gl);
         counting(&mut gl);
         gl.begin(GL_TRIANGLE_FAN);
         gl.vertex2f(cx, cy);
         for k in 0..=n {
+            counting_vertex_colour(&mut gl, k);
             let a = std::f32::consts::TAU * k as f32 / n as f32;
             gl.vertex2f(cx + r * a.cos(), cy + r * a.sin());
         }
@@ -128,9 +143,10 @@ proptest! {
 
     /// A quad equals its two triangles split along v0–v2, and the same stream twice gives the same bytes.
     #[test]
-    fn quad_equals_its_triangles(q in proptest::collection::vec((0.0f32..48.0, 0.0f32..48.0), 4)) {
+    fn quad_equals_its_triangles(q in proptest::collection::vec((0.0f32..48.0, 0.0f32..48.0), 4),
+                                 profile in any_profile()) {
         let render = |as_quad: bool| {
-            let mut gl = Context::new(N, N).unwrap();
+            let mut gl = Context::with_profile(N, N, profile).unwrap();
             setup_2d(&mut gl);
             gl.shade_model(GL_SMOOTH);
             let cols = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 1.0, 1.0]];
@@ -153,8 +169,8 @@ proptest! {
             Just(f32::NAN), Just(f32::INFINITY), Just(f32::NEG_INFINITY), Just(0.0f32), Just(1e30f32),
             Just(-1e30f32), Just(1e-30f32), Just(f32::MIN_POSITIVE / 4.0), -3.0f32..3.0], 24),
             mode in 0u32..10, shade in prop_oneof![Just(GL_FLAT), Just(GL_SMOOTH), Just(GL_PHONG_WIN)],
-            lit in any::<bool>()) {
-        let mut gl = Context::new(16, 16).unwrap();
+            lit in any::<bool>(), profile in any_profile()) {
+        let mut gl = Context::with_profile(16, 16, profile).unwrap();
         gl.enable(GL_DEPTH_TEST);
         gl.shade_model(shade);
         if lit {

@@ -8,6 +8,7 @@
 //! [`setup`] (fixed point, fill rule, planes) → [`raster`] / [`lines`] → [`fragment`].
 
 pub mod clip;
+pub mod fast;
 pub mod fragment;
 pub mod lighting;
 pub mod lines;
@@ -455,6 +456,9 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                 z.a0 += z_offset;
                 let Some(cov) = cov else { return };
                 match ds.shading {
+                    Shading::Flat if ds.profile == Profile::Fast => {
+                        self.fill_flat_fast(&cov, &z, flat.unwrap_or_default())
+                    }
                     Shading::Flat => self.fill(&cov, &z, &Flat(flat.unwrap_or_default())),
                     Shading::Phong => {
                         let Some(lights) = ds.lights.as_ref() else {
@@ -490,6 +494,15 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                             let s = v.spec[color_face];
                             [s[0], s[1], s[2], 0.0]
                         }));
+                        if ds.profile == Profile::Fast && !ds.separate_specular {
+                            // GL_FASTEST (GL 1.5 sections 3.5.1, 5.6): equal vertex
+                            // colours are one colour; others step in fixed point.
+                            if let Some(c) = fast::uniform_color(&cols) {
+                                return self.fill_flat_fast(&cov, &z, c);
+                            }
+                            let planes = cols.map(|a| basis.plane(a));
+                            return self.fill_fixed(&cov, &z, &fast::FixedAffine::new(planes));
+                        }
                         if ds.profile == Profile::Reference && !ds.separate_specular {
                             let p64 = win.map(|w| [f64::from(w.pos[0]), f64::from(w.pos[1])]);
                             let iw = tri.map(|v| 1.0 / f64::from(v.clip[3]));
@@ -600,6 +613,36 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                         draw_point::<D, B>(fb, &self.target, ds.rect, &w, ds.point_size);
                     }
                 }
+            }
+        }
+    }
+
+    /// [`Drawer::fill`] with one colour, the `fast` profile's way ([`fast::fill_flat`]).
+    fn fill_flat_fast(&mut self, cov: &setup::Coverage, z: &Plane, color: [f32; 4]) {
+        match &mut self.dest {
+            Dest::Whole(fb) => {
+                let mut one = raster::whole(fb);
+                let mut rows = Rows::new(self.width, raster::WHOLE, &mut one);
+                fast::fill_flat::<D, B>(&mut rows, &self.target, cov, z, color);
+            }
+            Dest::Band(stripes) => {
+                let mut rows = Rows::new(self.width, STRIPE_SHIFT, stripes);
+                fast::fill_flat::<D, B>(&mut rows, &self.target, cov, z, color);
+            }
+        }
+    }
+
+    /// [`Drawer::fill`] with the `fast` profile's fixed-point colour ([`fast::fill_fixed`]).
+    fn fill_fixed(&mut self, cov: &setup::Coverage, z: &Plane, shader: &fast::FixedAffine) {
+        match &mut self.dest {
+            Dest::Whole(fb) => {
+                let mut one = raster::whole(fb);
+                let mut rows = Rows::new(self.width, raster::WHOLE, &mut one);
+                fast::fill_fixed::<D, B>(&mut rows, &self.target, cov, z, shader);
+            }
+            Dest::Band(stripes) => {
+                let mut rows = Rows::new(self.width, STRIPE_SHIFT, stripes);
+                fast::fill_fixed::<D, B>(&mut rows, &self.target, cov, z, shader);
             }
         }
     }

@@ -395,7 +395,7 @@ impl<'s, 'a> Rows<'s, 'a> {
 
     /// Colour (RGBA8) and depth of row `y`, or `None` when it is not writable here.
     #[inline]
-    fn row(&mut self, y: i64) -> Option<(&mut [u8], &mut [u32])> {
+    pub(crate) fn row(&mut self, y: i64) -> Option<(&mut [u8], &mut [u32])> {
         let y = usize::try_from(y).ok()?;
         let local = y & ((1usize << self.shift) - 1);
         let (c, d) = self.stripes.get_mut(y >> self.shift)?.as_mut()?;
@@ -415,7 +415,12 @@ const NARROW: i64 = 6;
 
 /// The covered pixels `x0..=x1` of a row where `edges` (values `c` at `x0`) are all >= 0.
 #[inline]
-fn row_span(edges: &[super::setup::Edge; 3], c: [i64; 3], x0: i64, x1: i64) -> (i64, i64) {
+pub(crate) fn row_span(
+    edges: &[super::setup::Edge; 3],
+    c: [i64; 3],
+    x0: i64,
+    x1: i64,
+) -> (i64, i64) {
     if x1 - x0 < NARROW {
         // Narrow boxes: step the edge functions (the covered run of a convex triangle
         // is contiguous), cheaper than three divisions.
@@ -521,7 +526,7 @@ fn write<D: DepthTest, B: Blend>(
 }
 
 /// Widest pixel box filled by [`fill_small`].
-const SMALL: usize = 16;
+pub(crate) const SMALL: usize = 16;
 
 /// Fills a triangle: every pixel whose centre passes the three edge functions.
 pub fn fill_triangle<S: Shader, D: DepthTest, B: Blend>(
@@ -617,7 +622,7 @@ fn span_depth<D: DepthTest>(zr: &RowPlane, x: i64, zs: &mut [u32]) {
 
 /// [`write`] to RGBA8 bytes, through `words` (one per pixel) when they are not aligned.
 #[inline(always)]
-fn write_words<D: DepthTest, B: Blend>(
+pub(crate) fn write_words<D: DepthTest, B: Blend>(
     target: &Target<B>,
     zs: &[u32],
     cs: &[u32],
