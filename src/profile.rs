@@ -30,9 +30,12 @@
 //!     ends leave the 8-bit range are clamped per pixel as Exact clamps.
 //!   - A triangle whose vertices have equal colours is filled with that one colour
 //!     (what its zero-gradient planes evaluate to: no change in the result).
-//!   - Spans are processed in one fused loop (colour, depth test, blend, writes) and
-//!     small one-colour triangles in one scalar loop per row, without staging buffers
-//!     (an implementation choice: the same fragments and operations, section 4.1).
+//!   - Spans are processed in one fused loop (colour, depth test, blend, writes), and
+//!     one-colour triangles narrower than 16 pixels visit every pixel of their box in
+//!     one branch-free loop per row (edge functions stepped incrementally in integers,
+//!     pixels outside written back unchanged) instead of searching each row's span;
+//!     no staging buffers. These are implementation choices with the same fragments
+//!     and per-fragment operations (sections 3.5.1, 4.1): no change in the result.
 //!
 //!   Error bound: where `w` is constant (screen-linear in both profiles), every
 //!   channel of every pixel is within `pipeline::fast::MAX_COLOR_ERROR` = 1 of Exact

@@ -226,7 +226,34 @@ pub fn fill_flat<D: DepthTest, B: Blend>(
     if cov.x1 - cov.x0 >= SMALL as i64 {
         return fill_triangle::<Flat, D, B>(rows, target, cov, z, &Flat(color));
     }
-    let src = pack_color(color);
+    // Depth constant along rows (`dx x` is the same zero for every x >= 0): one
+    // conversion per row instead of per pixel, the same value.
+    if z.dx == 0.0 {
+        fill_flat_small::<D, B, true>(rows, target, cov, z, pack_color(color));
+    } else {
+        fill_flat_small::<D, B, false>(rows, target, cov, z, pack_color(color));
+    }
+}
+
+/// [`fill_flat`] for boxes narrower than [`SMALL`] pixels, with packed colour `src`;
+/// `Z_CONST` when the depth plane does not vary in x. Every pixel of each row of the
+/// box is visited in one branch-free loop: the edge functions are stepped in integers
+/// (exactly the values [`fill_triangle`] tests) and a pixel outside the triangle is
+/// written back unchanged, instead of first searching each row's span.
+#[inline(always)]
+fn fill_flat_small<D: DepthTest, B: Blend, const Z_CONST: bool>(
+    rows: &mut Rows<'_, '_>,
+    target: &Target<B>,
+    cov: &Coverage,
+    z: &Plane,
+    src: u32,
+) {
+    let (Ok(xs), Ok(w)) = (
+        usize::try_from(cov.x0),
+        usize::try_from(cov.x1 - cov.x0 + 1),
+    ) else {
+        return;
+    };
     let [e0, e1, e2] = &cov.edges;
     let (s0, s1, s2) = (e0.step_x, e1.step_x, e2.step_x);
     let mut left = [
@@ -243,36 +270,31 @@ pub fn fill_flat<D: DepthTest, B: Blend>(
             left[1] + e1.step_y,
             left[2] + e2.step_y,
         ];
-        let mut x = cov.x0;
-        while x <= cov.x1 && (c0 | c1 | c2) < 0 {
-            (c0, c1, c2, x) = (c0 + s0, c1 + s1, c2 + s2, x + 1);
-        }
-        let lo = x;
-        while x <= cov.x1 && (c0 | c1 | c2) >= 0 {
-            (c0, c1, c2, x) = (c0 + s0, c1 + s1, c2 + s2, x + 1);
-        }
-        if x == lo || lo < 0 {
-            continue;
-        }
         let Some((color_row, depth_row)) = rows.row(y) else {
             continue;
         };
-        let (n, xs) = ((x - lo) as usize, lo as usize);
         let (Some(depth), Some(color)) = (
-            depth_row.get_mut(xs..xs + n),
-            color_row.get_mut(xs * 4..(xs + n) * 4),
+            depth_row.get_mut(xs..xs + w),
+            color_row.get_mut(xs * 4..(xs + w) * 4),
         ) else {
             continue;
         };
         let zrow = ZRow::new(z, y as f32);
+        let z0 = zrow.fixed_at(cov.x0);
         for (i, (d, px)) in depth.iter_mut().zip(color.chunks_exact_mut(4)).enumerate() {
+            let inside = (c0 | c1 | c2) >= 0;
+            (c0, c1, c2) = (c0 + s0, c1 + s1, c2 + s2);
             let pass = if D::ENABLED {
-                let zi = zrow.fixed_at(lo + i as i64);
-                let pass = D::pass(zi, *d);
-                *d = if pass && depth_write { zi } else { *d };
+                let zi = if Z_CONST {
+                    z0
+                } else {
+                    zrow.fixed_at(cov.x0 + i as i64)
+                };
+                let pass = inside & D::pass(zi, *d);
+                *d = if pass & depth_write { zi } else { *d };
                 pass
             } else {
-                true
+                inside
             };
             let dst = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
             let m = if pass { mask } else { 0 };

@@ -455,10 +455,17 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
             FillMode::Fill => {
                 z.a0 += z_offset;
                 let Some(cov) = cov else { return };
+                if ds.profile == Profile::Fast
+                    && ds.shading != Shading::Phong
+                    && !ds.separate_specular
+                {
+                    let colors = match flat {
+                        Some(c) => [c; 3],
+                        None => tri.map(|v| v.color[color_face]),
+                    };
+                    return self.smooth_fast(&cov, &z, &basis, colors);
+                }
                 match ds.shading {
-                    Shading::Flat if ds.profile == Profile::Fast => {
-                        self.fill_flat_fast(&cov, &z, flat.unwrap_or_default())
-                    }
                     Shading::Flat => self.fill(&cov, &z, &Flat(flat.unwrap_or_default())),
                     Shading::Phong => {
                         let Some(lights) = ds.lights.as_ref() else {
@@ -494,15 +501,6 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                             let s = v.spec[color_face];
                             [s[0], s[1], s[2], 0.0]
                         }));
-                        if ds.profile == Profile::Fast && !ds.separate_specular {
-                            // GL_FASTEST (GL 1.5 sections 3.5.1, 5.6): equal vertex
-                            // colours are one colour; others step in fixed point.
-                            if let Some(c) = fast::uniform_color(&cols) {
-                                return self.fill_flat_fast(&cov, &z, c);
-                            }
-                            let planes = cols.map(|a| basis.plane(a));
-                            return self.fill_fixed(&cov, &z, &fast::FixedAffine::new(planes));
-                        }
                         if ds.profile == Profile::Reference && !ds.separate_specular {
                             let p64 = win.map(|w| [f64::from(w.pos[0]), f64::from(w.pos[1])]);
                             let iw = tri.map(|v| 1.0 / f64::from(v.clip[3]));
@@ -617,7 +615,32 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
         }
     }
 
+    /// A flat- or smooth-shaded triangle (vertex colours `colors`, all the provoking
+    /// vertex's for flat shading) the `fast` profile's way (`GL_FASTEST`, GL 1.5
+    /// sections 3.5.1 and 5.6): equal vertex colours as one colour, others
+    /// screen-linear and stepped in fixed point. Out of line as
+    /// [`Drawer::fill_flat_fast`].
+    #[inline(never)]
+    fn smooth_fast(
+        &mut self,
+        cov: &setup::Coverage,
+        z: &Plane,
+        basis: &PlaneBasis,
+        colors: [[f32; 4]; 3],
+    ) {
+        let cols: [[f32; 3]; 4] =
+            std::array::from_fn(|ch| [colors[0][ch], colors[1][ch], colors[2][ch]]);
+        if let Some(c) = fast::uniform_color(&cols) {
+            return self.fill_flat_fast(cov, z, c);
+        }
+        let planes = cols.map(|a| basis.plane(a));
+        self.fill_fixed(cov, z, &fast::FixedAffine::new(planes));
+    }
+
     /// [`Drawer::fill`] with one colour, the `fast` profile's way ([`fast::fill_flat`]).
+    /// Kept out of line so that the `exact` path through [`Drawer::triangle`] compiles
+    /// as it did without the `fast` profile.
+    #[inline(never)]
     fn fill_flat_fast(&mut self, cov: &setup::Coverage, z: &Plane, color: [f32; 4]) {
         match &mut self.dest {
             Dest::Whole(fb) => {
@@ -632,7 +655,9 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
         }
     }
 
-    /// [`Drawer::fill`] with the `fast` profile's fixed-point colour ([`fast::fill_fixed`]).
+    /// [`Drawer::fill`] with the `fast` profile's fixed-point colour ([`fast::fill_fixed`]),
+    /// out of line as [`Drawer::fill_flat_fast`].
+    #[inline(never)]
     fn fill_fixed(&mut self, cov: &setup::Coverage, z: &Plane, shader: &fast::FixedAffine) {
         match &mut self.dest {
             Dest::Whole(fb) => {
