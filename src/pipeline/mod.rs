@@ -8,6 +8,7 @@
 //! [`setup`] (fixed point, fill rule, planes) → [`raster`] / [`lines`] → [`fragment`].
 
 pub mod clip;
+pub mod fast;
 pub mod fragment;
 pub mod lighting;
 pub mod lines;
@@ -454,6 +455,16 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
             FillMode::Fill => {
                 z.a0 += z_offset;
                 let Some(cov) = cov else { return };
+                if ds.profile == Profile::Fast
+                    && ds.shading != Shading::Phong
+                    && !ds.separate_specular
+                {
+                    let colors = match flat {
+                        Some(c) => [c; 3],
+                        None => tri.map(|v| v.color[color_face]),
+                    };
+                    return self.smooth_fast(&cov, &z, &basis, colors);
+                }
                 match ds.shading {
                     Shading::Flat => self.fill(&cov, &z, &Flat::new(flat.unwrap_or_default())),
                     Shading::Phong => {
@@ -608,6 +619,63 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                         draw_point::<D, B>(fb, &self.target, ds.rect, &w, ds.point_size);
                     }
                 }
+            }
+        }
+    }
+
+    /// A flat- or smooth-shaded triangle (vertex colours `colors`, all the provoking
+    /// vertex's for flat shading) the `fast` profile's way (`GL_FASTEST`, GL 1.5
+    /// sections 3.5.1 and 5.6): equal vertex colours as one colour, others
+    /// screen-linear and stepped in fixed point. Out of line as
+    /// [`Drawer::fill_flat_fast`].
+    #[inline(never)]
+    fn smooth_fast(
+        &mut self,
+        cov: &setup::Coverage,
+        z: &Plane,
+        basis: &PlaneBasis,
+        colors: [[f32; 4]; 3],
+    ) {
+        let cols: [[f32; 3]; 4] =
+            std::array::from_fn(|ch| [colors[0][ch], colors[1][ch], colors[2][ch]]);
+        if let Some(c) = fast::uniform_color(&cols) {
+            return self.fill_flat_fast(cov, z, c);
+        }
+        let planes = cols.map(|a| basis.plane(a));
+        self.fill_fixed(cov, z, &fast::FixedAffine::new(planes));
+    }
+
+    /// [`Drawer::fill`] with one colour, the `fast` profile's way ([`fast::fill_flat`]).
+    /// Kept out of line so that the `exact` path through [`Drawer::triangle`] compiles
+    /// as it did without the `fast` profile.
+    #[inline(never)]
+    fn fill_flat_fast(&mut self, cov: &setup::Coverage, z: &Plane, color: [f32; 4]) {
+        match &mut self.dest {
+            Dest::Whole(fb) => {
+                let mut one = raster::whole(fb);
+                let mut rows = Rows::new(self.width, raster::WHOLE, &mut one);
+                fast::fill_flat::<D, B>(&mut rows, &self.target, cov, z, color);
+            }
+            Dest::Band(stripes) => {
+                let mut rows = Rows::new(self.width, STRIPE_SHIFT, stripes);
+                fast::fill_flat::<D, B>(&mut rows, &self.target, cov, z, color);
+            }
+        }
+    }
+
+    /// [`Drawer::fill`] with the `fast` profile's fixed-point colour ([`fast::fill_fixed`]),
+    /// out of line as [`Drawer::fill_flat_fast`].
+    #[inline(never)]
+    fn fill_fixed(&mut self, cov: &setup::Coverage, z: &Plane, shader: &fast::FixedAffine) {
+        match &mut self.dest {
+            Dest::Whole(fb) => {
+                let mut one = raster::whole(fb);
+                let mut rows = Rows::new(self.width, raster::WHOLE, &mut one);
+                fast::fill_fixed::<D, B>(&mut rows, &self.target, cov, z, shader);
+            }
+            Dest::Band(stripes) => {
+                let mut rows = Rows::new(self.width, STRIPE_SHIFT, stripes);
+                fast::fill_fixed::<D, B>(&mut rows, &self.target, cov, z, shader);
             }
         }
     }
