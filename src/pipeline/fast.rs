@@ -224,7 +224,7 @@ pub fn fill_flat<D: DepthTest, B: Blend>(
     color: [f32; 4],
 ) {
     if cov.x1 - cov.x0 >= SMALL as i64 {
-        return fill_triangle::<Flat, D, B>(rows, target, cov, z, &Flat(color));
+        return fill_triangle::<Flat, D, B>(rows, target, cov, z, &Flat::new(color));
     }
     // Depth constant along rows (`dx x` is the same zero for every x >= 0): one
     // conversion per row instead of per pixel, the same value.
@@ -386,7 +386,6 @@ fn staged<D: DepthTest, B: Blend>(
     let zrow = ZRow::new(z, fy);
     let mut zbuf = [0u32; CHUNK];
     let mut cbuf = [0u32; CHUNK];
-    let mut wbuf = [0u32; CHUNK];
     for (k, (d, c)) in depth
         .chunks_mut(CHUNK)
         .zip(color.chunks_mut(CHUNK * 4))
@@ -402,7 +401,7 @@ fn staged<D: DepthTest, B: Blend>(
         }
         let cs = &mut cbuf[..n];
         shader.span(x, fy, cs);
-        write_words::<D, B>(t, zs, cs, &mut d[..n], &mut c[..n * 4], &mut wbuf[..n]);
+        write_words::<D, B>(t, zs, cs, &mut d[..n], &mut c[..n * 4]);
     }
 }
 
