@@ -707,6 +707,9 @@ pub fn run_bench(args: &BenchArgs) -> Result<ExitCode, String> {
     Ok(ExitCode::SUCCESS)
 }
 
+/// Largest max |Δ| the plot's y axis shows to scale; larger ones sit in a band above.
+const PLOT_MAX_DIFF: f64 = 16.0;
+
 /// Width and height of the report's plot, `bench.png`.
 pub const PLOT_SIZE: (u32, u32) = (1000, 640);
 
@@ -814,7 +817,21 @@ pub fn plot_rgb(rows: &[Row], font: Option<&'static str>) -> Result<Vec<u8>, Str
         let x0 = 10f64.powf(lo.log10().floor());
         let x1 = 10f64.powf((hi.log10() + 0.35).ceil()).max(x0 * 10.0);
         let ymax = points.iter().fold(0.0f64, |m, p| m.max(p.2));
-        let y1 = (ymax * 1.15).max(ymax + 2.0);
+        // Errors beyond PLOT_MAX_DIFF (softpipe's other tie rule) would squash the
+        // interesting range: they are drawn in a band above it, labelled with their value.
+        let off_scale = ymax > PLOT_MAX_DIFF;
+        let y1 = if off_scale {
+            PLOT_MAX_DIFF + 2.0
+        } else {
+            (ymax * 1.15).max(ymax + 2.0)
+        };
+        let shown = |y: f64| {
+            if y > PLOT_MAX_DIFF {
+                PLOT_MAX_DIFF + 1.0
+            } else {
+                y
+            }
+        };
         let mut builder = ChartBuilder::on(&root);
         builder.margin(20);
         if let Some(f) = font {
@@ -844,16 +861,26 @@ pub fn plot_rgb(rows: &[Row], font: Option<&'static str>) -> Result<Vec<u8>, Str
         mesh.draw().map_err(err)?;
         for &(r, x, y) in &points {
             let c = series_colour(r);
-            chart
-                .draw_series(std::iter::once(Circle::new((x, y), 5, c.filled())))
-                .map_err(err)?;
+            if y > PLOT_MAX_DIFF {
+                chart
+                    .draw_series(std::iter::once(TriangleMarker::new(
+                        (x, shown(y)),
+                        7,
+                        c.filled(),
+                    )))
+                    .map_err(err)?;
+            } else {
+                chart
+                    .draw_series(std::iter::once(Circle::new((x, y), 5, c.filled())))
+                    .map_err(err)?;
+            }
         }
         if let Some(f) = font {
             // Labels of rows on the same spot are stacked rather than drawn over
             // each other.
             let mut seen: Vec<((i32, i32), i32)> = Vec::new();
             for &(r, x, y) in &points {
-                let at = chart.backend_coord(&(x, y));
+                let at = chart.backend_coord(&(x, shown(y)));
                 let n = match seen
                     .iter_mut()
                     .find(|(p, _)| (p.0 - at.0).abs() < 40 && (p.1 - at.1).abs() < 6)
@@ -868,8 +895,13 @@ pub fn plot_rgb(rows: &[Row], font: Option<&'static str>) -> Result<Vec<u8>, Str
                     }
                 };
                 let pos = (at.0 + 8, at.1 - 7 - 13 * n);
+                let label = if y > PLOT_MAX_DIFF {
+                    format!("{} (max |Δ| {y}, off scale)", row_label(r))
+                } else {
+                    row_label(r)
+                };
                 root.draw(&Text::new(
-                    row_label(r),
+                    label,
                     pos,
                     (f, 12).into_font().color(&series_colour(r)),
                 ))

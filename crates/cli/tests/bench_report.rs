@@ -124,3 +124,35 @@ fn labels_name_the_row() {
     l.threads = None;
     assert_eq!(bench::row_label(&l), "W2 llvmpipe ×def");
 }
+
+#[test]
+fn errors_beyond_the_scale_sit_in_a_band_above_it() {
+    let mut rows = table();
+    let mut soft = row("W4", "softpipe", "-", 6700.0);
+    soft.threads = None;
+    soft.vs_llvmpipe = Some(Diff {
+        max: 255,
+        mean: 0.09,
+        over2: 1056,
+    });
+    rows.push(soft);
+    let (w, h) = PLOT_SIZE;
+    let with_band = bench::plot_rgb(&rows, None).unwrap();
+    let without = bench::plot_rgb(&table(), None).unwrap();
+    // The grey softpipe marker of the 255 row lies in the top tenth of the plot; the
+    // other points keep their scale (the W3 softpipe point at |Δ| 4 is drawn in both).
+    let grey_rows = |buf: &[u8]| -> Vec<u32> {
+        buf.chunks_exact(3)
+            .enumerate()
+            .filter(|(_, p)| *p == [86, 86, 86])
+            .map(|(i, _)| i as u32 / w)
+            .collect()
+    };
+    let top = grey_rows(&with_band).into_iter().min().unwrap();
+    assert!(top < h / 10, "top grey row {top}");
+    assert!(grey_rows(&without).into_iter().min().unwrap() > h / 10);
+    let dir = scratch("band");
+    let files = bench::write_report(&dir, &rows).unwrap();
+    assert!(files.png.exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}
