@@ -11,26 +11,44 @@ use minigl_cli::bench::{diff, draw, Data, Workload};
 /// Bytes per RGBA8 pixel.
 const CHANNELS: usize = 4;
 
+const USAGE: &str = "usage: frames W1|W2|W3|W3u|W4|W5 exact|fast|reference FRAMES";
+
 /// Parses the arguments, draws the frames and prints the difference against `exact`.
-fn main() {
+fn main() -> std::process::ExitCode {
+    match run() {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("frames: {e}\n{USAGE}");
+            std::process::ExitCode::from(2)
+        }
+    }
+}
+
+fn run() -> Result<(), String> {
     let args: Vec<String> = std::env::args().collect();
-    let w = match args.get(1).map(String::as_str) {
-        Some("W1") => Workload::W1,
-        Some("W2") => Workload::W2,
-        Some("W3u") => Workload::W3u,
-        Some("W4") => Workload::W4,
-        Some("W5") => Workload::W5,
-        _ => Workload::W3,
+    let arg = |i: usize, what: &str| {
+        args.get(i)
+            .map(String::as_str)
+            .ok_or_else(|| format!("missing {what}"))
     };
-    let profile: Profile = args.get(2).and_then(|p| p.parse().ok()).unwrap_or_default();
-    let frames: usize = args.get(3).and_then(|n| n.parse().ok()).unwrap_or(1);
+    let name = arg(1, "workload")?;
+    let w = Workload::ALL
+        .into_iter()
+        .find(|w| w.name() == name)
+        .ok_or_else(|| format!("unknown workload {name:?}"))?;
+    let profile: Profile = arg(2, "profile")?.parse().map_err(|e| format!("{e}"))?;
+    let frames_arg = arg(3, "frame count")?;
+    let frames: usize = frames_arg
+        .parse()
+        .map_err(|_| format!("frame count {frames_arg:?} is not a number"))?;
     let data = Data::new();
-    let mut ctx = Context::with_profile(w.size(), w.size(), profile).expect("context");
+    let mut ctx = Context::with_profile(w.size(), w.size(), profile).map_err(|e| e.to_string())?;
     for _ in 0..frames {
         draw(w, &data, &mut ctx);
     }
     if std::env::var_os("FRAMES_DIFF").is_some() {
-        let mut exact = Context::with_profile(w.size(), w.size(), Profile::Exact).expect("context");
+        let mut exact =
+            Context::with_profile(w.size(), w.size(), Profile::Exact).map_err(|e| e.to_string())?;
         draw(w, &data, &mut exact);
         if let Some(d) = diff(ctx.color_buffer(), exact.color_buffer()) {
             println!(
@@ -61,4 +79,5 @@ fn main() {
             );
         }
     }
+    Ok(())
 }
