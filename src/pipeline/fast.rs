@@ -89,6 +89,9 @@ impl FixedAffine {
 }
 
 impl Shader for FixedAffine {
+    /// Colours are stepped in fixed point from the start of the span.
+    const SPAN_IS_PER_PIXEL: bool = false;
+
     #[inline(always)]
     fn color(&self, x: f32, y: f32) -> [f32; 4] {
         self.planes

@@ -23,6 +23,11 @@ use crate::framebuffer::Framebuffer;
 
 /// Where a fragment's colour comes from.
 pub trait Shader {
+    /// Whether [`Shader::span`] gives every pixel `pack_color(color(x, y))` (true unless
+    /// a shader steps its colours along the row, as the `fast` profile's do), so that a
+    /// single pixel's colour may be computed alone.
+    const SPAN_IS_PER_PIXEL: bool = true;
+
     /// RGBA at pixel `(x, y)` (pixel indices; centres implied).
     fn color(&self, x: f32, y: f32) -> [f32; 4];
 
@@ -617,8 +622,10 @@ pub fn fill_triangle<S: Shader, D: DepthTest, B: Blend>(
 
 /// [`fill_triangle`] for boxes narrower than [`SMALL`] pixels: each row's span is found
 /// by stepping the edge functions from the box's left column (the edge values of a row
-/// are those of the previous row plus `step_y`, exact in integers), and the span is
-/// processed in one piece. The pixels, values and writes are those of [`fill_rows`].
+/// are those of the previous row plus `step_y`, exact in integers), and its pixels are
+/// processed one at a time ([`scalar_span`]): the rows of such triangles hold one to a
+/// few pixels, for which the staged chunk loops of [`fill_rows`] cost more in setup than
+/// the pixels themselves. The pixels, values and writes are those of [`fill_rows`].
 #[inline]
 fn fill_small<S: Shader, D: DepthTest, B: Blend>(
     rows: &mut Rows<'_, '_>,
@@ -629,20 +636,11 @@ fn fill_small<S: Shader, D: DepthTest, B: Blend>(
 ) {
     let [e0, e1, e2] = &cov.edges;
     let (s0, s1, s2) = (e0.step_x, e1.step_x, e2.step_x);
-    let mut zbuf = [0u32; SMALL];
-    let mut cbuf = [0u32; SMALL];
     // A depth plane with zero gradients gives every pixel `depth_to_fixed(a0)` (`dx x`
     // and `dy y` are signed zeros, which only the clamp in `depth_to_fixed` can see), and
-    // a uniform shader one packed colour: both buffers are then filled once per triangle
-    // instead of once per row.
-    let z_uniform = D::ENABLED && z.dx == 0.0 && z.dy == 0.0;
-    if z_uniform {
-        zbuf.fill(depth_to_fixed(z.a0));
-    }
+    // a uniform shader one packed colour: both are then found once per triangle.
+    let z_const = (D::ENABLED && z.dx == 0.0 && z.dy == 0.0).then(|| depth_to_fixed(z.a0));
     let c_uniform = shader.uniform();
-    if let Some(c) = c_uniform {
-        cbuf.fill(c);
-    }
     let mut left = [
         e0.at(cov.x0, cov.y0),
         e1.at(cov.x0, cov.y0),
@@ -665,15 +663,63 @@ fn fill_small<S: Shader, D: DepthTest, B: Blend>(
         };
         let fy = y as f32;
         let zr = RowPlane::new(z, fy);
-        let zs = &mut zbuf[..n];
-        if !z_uniform {
-            span_depth::<D>(&zr, lo, zs);
+        scalar_span::<S, D, B>(
+            target, &zr, z_const, shader, c_uniform, lo, fy, depth, color,
+        );
+    }
+}
+
+/// The pixels `x0, x0 + 1, ..` of row `fy` (`depth` and RGBA8 `color` of the same
+/// pixels, at most [`SMALL`]) one at a time: depth, depth test, and only for a passing
+/// pixel its colour, blend and writes. Bit-identical to [`span_depth`], [`Shader::span`] and
+/// [`write_words`] on the same pixels: every value is the same plane evaluation
+/// `(a0 + dx x) + dy y` (a row's constant-in-x shortcuts give exactly these values,
+/// see there), and a failing pixel's colour is never stored. `z_const` is the depth of
+/// every pixel when the depth plane is constant, `c_uniform` the packed colour of every
+/// pixel when the shader is uniform.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn scalar_span<S: Shader, D: DepthTest, B: Blend>(
+    t: &Target<B>,
+    zr: &RowPlane,
+    z_const: Option<u32>,
+    shader: &S,
+    c_uniform: Option<u32>,
+    x0: i64,
+    fy: f32,
+    depth: &mut [u32],
+    color: &mut [u8],
+) {
+    let mask = t.color_mask;
+    // A shader whose colours are stepped along the row gives each pixel its value in
+    // the whole run's `span` (at most `SMALL` pixels in a small box).
+    let mut run = [0u32; SMALL];
+    if !S::SPAN_IS_PER_PIXEL && c_uniform.is_none() {
+        let n = depth.len().min(SMALL);
+        shader.span(x0, fy, &mut run[..n]);
+    }
+    for (i, (d, px)) in depth.iter_mut().zip(color.chunks_exact_mut(4)).enumerate() {
+        let x = (x0 as i32 + i as i32) as f32;
+        if D::ENABLED {
+            let zf = match z_const {
+                Some(zf) => zf,
+                None => depth_to_fixed(zr.at(x)),
+            };
+            if !D::pass(zf, *d) {
+                continue;
+            }
+            if t.depth_write {
+                *d = zf;
+            }
         }
-        let cs = &mut cbuf[..n];
-        if c_uniform.is_none() {
-            shader.span(lo, fy, cs);
-        }
-        write_words::<D, B>(target, zs, cs, depth, color);
+        let src = match c_uniform {
+            Some(c) => c,
+            None if S::SPAN_IS_PER_PIXEL => pack_color(shader.color(x, fy)),
+            None => run.get(i).copied().unwrap_or_default(),
+        };
+        let dst = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
+        let out = (t.blend.apply(src, dst) & mask) | (dst & !mask);
+        px.copy_from_slice(&out.to_le_bytes());
     }
 }
 
