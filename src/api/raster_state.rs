@@ -219,9 +219,10 @@ impl Context {
             let value = u32::from_le_bytes(cc);
             let cm = color_write_mask(self.state.color_mask);
             for y in y0..y1 {
-                for x in x0..x1 {
-                    let i = (y as usize * w + x as usize) * 4;
-                    let px = &mut self.fb.color[i..i + 4];
+                // The row's pixels in the rectangle, sliced once per row.
+                let row = y as usize * w;
+                let span = &mut self.fb.color[(row + x0 as usize) * 4..(row + x1 as usize) * 4];
+                for px in span.chunks_exact_mut(4) {
                     let old = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
                     px.copy_from_slice(&((value & cm) | (old & !cm)).to_le_bytes());
                 }
