@@ -8,9 +8,10 @@
 //! Coverage, depth, the fragment operations and the span loop are the `exact` ones
 //! ([`super::raster`]); only the colour of a covered pixel is computed differently.
 
-use super::fragment::{depth_to_fixed, pack_color, Blend, DepthTest};
+use super::fragment::{pack_color, Blend, DepthTest};
 use super::raster::{
-    fill_triangle, row_span, write_words, Flat, Rows, Shader, Target, CHUNK, SMALL,
+    fill_triangle, row_span, span_depth, write_words, Flat, RowPlane, Rows, Shader, Target, CHUNK,
+    SMALL,
 };
 use super::setup::{Coverage, Plane};
 
@@ -124,11 +125,7 @@ fn span_in_range(start: [i32; 4], step: [i32; 4], out: &mut [u32]) {
     let [mut r, mut g, mut b, mut a] = start;
     let [sr, sg, sb, sa] = step;
     for o in out.iter_mut() {
-        let ch = |v: i32| (v as u32) >> COLOR_FRAC_BITS;
-        *o = ch(r)
-            | ch(g) << CHANNEL_BITS
-            | ch(b) << (2 * CHANNEL_BITS)
-            | ch(a) << (3 * CHANNEL_BITS);
+        *o = pack_fixed(r, g, b, a);
         r = r.wrapping_add(sr);
         g = g.wrapping_add(sg);
         b = b.wrapping_add(sb);
@@ -203,7 +200,7 @@ pub fn fill_fixed<D: DepthTest, B: Blend>(
             staged::<D, B>(target, z, fy, lo, shader, depth, color);
             continue;
         };
-        let zrow = ZRow::new(z, fy);
+        let zrow = RowPlane::new(z, fy);
         let f = match (zrow.dx == 0.0, target.depth_write) {
             (true, true) => fused::<D, B, true, true>,
             (true, false) => fused::<D, B, true, false>,
@@ -282,8 +279,8 @@ fn fill_flat_small<D: DepthTest, B: Blend, const Z_CONST: bool>(
         ) else {
             continue;
         };
-        let zrow = ZRow::new(z, y as f32);
-        let z0 = zrow.fixed_at(cov.x0);
+        let zrow = RowPlane::new(z, y as f32);
+        let z0 = zrow.depth_at(cov.x0);
         for (i, (d, px)) in depth.iter_mut().zip(color.chunks_exact_mut(4)).enumerate() {
             let inside = (c0 | c1 | c2) >= 0;
             (c0, c1, c2) = (c0 + s0, c1 + s1, c2 + s2);
@@ -291,7 +288,7 @@ fn fill_flat_small<D: DepthTest, B: Blend, const Z_CONST: bool>(
                 let zi = if Z_CONST {
                     z0
                 } else {
-                    zrow.fixed_at(cov.x0 + i as i64)
+                    zrow.depth_at(cov.x0 + i as i64)
                 };
                 let pass = inside & D::pass(zi, *d);
                 *d = if pass & depth_write { zi } else { *d };
@@ -307,32 +304,6 @@ fn fill_flat_small<D: DepthTest, B: Blend, const Z_CONST: bool>(
     }
 }
 
-/// The depth plane along one row: `(a0 + dx x) + dy y` with `dy y` fixed, the operation
-/// order of the `exact` rasterizer (so depth is the same in every profile).
-#[derive(Clone, Copy)]
-struct ZRow {
-    a0: f32,
-    dx: f32,
-    dyy: f32,
-}
-
-impl ZRow {
-    /// The plane `z` on row `y`.
-    #[inline(always)]
-    fn new(z: &Plane, y: f32) -> ZRow {
-        ZRow {
-            a0: z.a0,
-            dx: z.dx,
-            dyy: z.dy * y,
-        }
-    }
-    /// The 24-bit depth at pixel `x` of the row.
-    #[inline(always)]
-    fn fixed_at(&self, x: i64) -> u32 {
-        depth_to_fixed(self.a0 + self.dx * (x as i32 as f32) + self.dyy)
-    }
-}
-
 /// One span in one loop: colour `start + i step` (fixed point, in range), depth from
 /// `zrow` (one value for the span when `Z_CONST`: `dx x` is the same zero for every
 /// x >= 0), depth test, blend, colour mask and writes. The depth and colour written
@@ -340,7 +311,7 @@ impl ZRow {
 #[inline(always)]
 fn fused<D: DepthTest, B: Blend, const Z_CONST: bool, const DEPTH_WRITE: bool>(
     t: &Target<B>,
-    zrow: &ZRow,
+    zrow: &RowPlane,
     x0: i64,
     start: [i32; 4],
     step: [i32; 4],
@@ -349,7 +320,7 @@ fn fused<D: DepthTest, B: Blend, const Z_CONST: bool, const DEPTH_WRITE: bool>(
 ) {
     let n = depth.len().min(color.len());
     let (depth, color) = (&mut depth[..n], &mut color[..n]);
-    let z0 = zrow.fixed_at(x0);
+    let z0 = zrow.depth_at(x0);
     let mask = t.color_mask;
     let [mut r, mut g, mut b, mut a] = start;
     let [sr, sg, sb, sa] = step;
@@ -357,7 +328,7 @@ fn fused<D: DepthTest, B: Blend, const Z_CONST: bool, const DEPTH_WRITE: bool>(
         let zi = if !D::ENABLED || Z_CONST {
             z0
         } else {
-            zrow.fixed_at(x0 + i as i64)
+            zrow.depth_at(x0 + i as i64)
         };
         let src = pack_fixed(r, g, b, a);
         let dst = u32::from_le(color[i]);
@@ -386,7 +357,7 @@ fn staged<D: DepthTest, B: Blend>(
     depth: &mut [u32],
     color: &mut [u8],
 ) {
-    let zrow = ZRow::new(z, fy);
+    let zrow = RowPlane::new(z, fy);
     let mut zbuf = [0u32; CHUNK];
     let mut cbuf = [0u32; CHUNK];
     for (k, (d, c)) in depth
@@ -397,11 +368,7 @@ fn staged<D: DepthTest, B: Blend>(
         let x = lo + (k * CHUNK) as i64;
         let n = d.len().min(c.len() / 4);
         let zs = &mut zbuf[..n];
-        if D::ENABLED {
-            for (i, o) in zs.iter_mut().enumerate() {
-                *o = zrow.fixed_at(x + i as i64);
-            }
-        }
+        span_depth::<D>(&zrow, x, zs);
         let cs = &mut cbuf[..n];
         shader.span(x, fy, cs);
         write_words::<D, B>(t, zs, cs, &mut d[..n], &mut c[..n * 4]);

@@ -131,43 +131,30 @@ impl DrawState {
     /// clipper made, which Mesa's C clipper computes unfused. The two differ by at most
     /// one unit in the last place, which can move a line's diamond-exit decision.
     fn window(&self, v: &Vertex, face: usize) -> WinVertex {
-        let inv_w = 1.0 / v.clip[3];
-        let ndc = [v.clip[0] * inv_w, v.clip[1] * inv_w, v.clip[2] * inv_w];
+        let TriWin { pos, y_down, inv_w } = self.tri_window(v);
+        // The products `tri_window` formed, again for the fused line positions (cheaper
+        // than carrying them through triangle setup).
+        let ndc = [v.clip[0] * inv_w, v.clip[1] * inv_w];
         let (s, t) = (self.vp_scale, self.vp_translate);
         // y_down = ndc_y * (-s_y) + (height - t_y).
         let flip_t = self.fb_height - t[1];
         let line_pos = if v.clipped {
-            [ndc[0] * s[0] + t[0], ndc[1] * -s[1] + flip_t]
+            [pos[0], y_down]
         } else {
             [ndc[0].mul_add(s[0], t[0]), ndc[1].mul_add(-s[1], flip_t)]
         };
-        // Triangle setup snaps y in the y-down frame too (unfused, see `snap_y_down`).
-        let y_down = ndc[1] * -s[1] + flip_t;
         WinVertex {
-            pos: [
-                ndc[0] * s[0] + t[0],
-                ndc[1] * s[1] + t[1],
-                ndc[2] * s[2] + t[2],
-            ],
+            pos,
             y_down,
             line_pos,
             inv_w,
             color: color_of(v, face, self.separate_specular),
         }
     }
-}
 
-/// The window coordinates triangle setup and its planes use (no colour, no line
-/// positions): [`DrawState::window`]'s `pos`, `y_down` and `inv_w`, the same operations.
-#[derive(Clone, Copy, Debug)]
-struct TriWin {
-    pos: [f32; 3],
-    y_down: f32,
-    inv_w: f32,
-}
-
-impl DrawState {
-    /// [`DrawState::window`] restricted to what filled triangles need.
+    /// The part of [`DrawState::window`] filled triangles need (no colour, no line
+    /// positions): `ndc * scale + translate` unfused, and y in the y-down frame that
+    /// triangle setup snaps in (unfused too, see `snap_y_down`).
     #[inline]
     fn tri_window(&self, v: &Vertex) -> TriWin {
         let inv_w = 1.0 / v.clip[3];
@@ -184,6 +171,15 @@ impl DrawState {
             inv_w,
         }
     }
+}
+
+/// A vertex's window coordinates as triangle setup sees them
+/// ([`DrawState::tri_window`]).
+#[derive(Clone, Copy, Debug)]
+struct TriWin {
+    pos: [f32; 3],
+    y_down: f32,
+    inv_w: f32,
 }
 
 fn color_of(v: &Vertex, face: usize, separate: bool) -> [f32; 4] {
@@ -650,57 +646,36 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
     /// as it did without the `fast` profile.
     #[inline(never)]
     fn fill_flat_fast(&mut self, cov: &setup::Coverage, z: &Plane, color: [f32; 4]) {
-        match &mut self.dest {
-            Dest::Whole(fb) => {
-                let mut one = raster::whole(fb);
-                let mut rows = Rows::new(self.width, raster::WHOLE, &mut one);
-                fast::fill_flat::<D, B>(&mut rows, &self.target, cov, z, color);
-            }
-            Dest::Band(stripes) => {
-                let mut rows = Rows::new(self.width, STRIPE_SHIFT, stripes);
-                fast::fill_flat::<D, B>(&mut rows, &self.target, cov, z, color);
-            }
-        }
+        self.with_rows(|rows, target| fast::fill_flat::<D, B>(rows, target, cov, z, color));
     }
 
     /// [`Drawer::fill`] with the `fast` profile's fixed-point colour ([`fast::fill_fixed`]),
     /// out of line as [`Drawer::fill_flat_fast`].
     #[inline(never)]
     fn fill_fixed(&mut self, cov: &setup::Coverage, z: &Plane, shader: &fast::FixedAffine) {
-        match &mut self.dest {
-            Dest::Whole(fb) => {
-                let mut one = raster::whole(fb);
-                let mut rows = Rows::new(self.width, raster::WHOLE, &mut one);
-                fast::fill_fixed::<D, B>(&mut rows, &self.target, cov, z, shader);
-            }
-            Dest::Band(stripes) => {
-                let mut rows = Rows::new(self.width, STRIPE_SHIFT, stripes);
-                fast::fill_fixed::<D, B>(&mut rows, &self.target, cov, z, shader);
-            }
-        }
+        self.with_rows(|rows, target| fast::fill_fixed::<D, B>(rows, target, cov, z, shader));
     }
 
     fn fill<S: Shader>(&mut self, cov: &setup::Coverage, z: &Plane, shader: &S) {
+        self.with_rows(|rows, target| fill_triangle::<S, D, B>(rows, target, cov, z, shader));
+    }
+
+    /// Runs `f` on the rows this drawer may write (the whole framebuffer, or this
+    /// thread's stripes) and its fragment target.
+    #[inline(always)]
+    fn with_rows(&mut self, f: impl FnOnce(&mut Rows<'_, '_>, &raster::Target<B>)) {
         match &mut self.dest {
             Dest::Whole(fb) => {
                 let mut one = raster::whole(fb);
-                fill_triangle::<S, D, B>(
+                f(
                     &mut Rows::new(self.width, raster::WHOLE, &mut one),
                     &self.target,
-                    cov,
-                    z,
-                    shader,
                 );
             }
-            Dest::Band(stripes) => {
-                fill_triangle::<S, D, B>(
-                    &mut Rows::new(self.width, STRIPE_SHIFT, stripes),
-                    &self.target,
-                    cov,
-                    z,
-                    shader,
-                );
-            }
+            Dest::Band(stripes) => f(
+                &mut Rows::new(self.width, STRIPE_SHIFT, stripes),
+                &self.target,
+            ),
         }
     }
 }

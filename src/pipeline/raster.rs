@@ -51,24 +51,31 @@ pub trait Shader {
 /// A plane evaluated along one row: `(a0 + dx x) + dy y` with `dy y` fixed, in the
 /// operation order of [`Plane::at`].
 #[derive(Clone, Copy)]
-struct RowPlane {
+pub(crate) struct RowPlane {
     a0: f32,
-    dx: f32,
+    pub(crate) dx: f32,
     dyy: f32,
 }
 
 impl RowPlane {
+    /// The plane `p` on row `y`.
     #[inline(always)]
-    fn new(p: &Plane, y: f32) -> RowPlane {
+    pub(crate) fn new(p: &Plane, y: f32) -> RowPlane {
         RowPlane {
             a0: p.a0,
             dx: p.dx,
             dyy: p.dy * y,
         }
     }
+    /// The value at column `x`.
     #[inline(always)]
     fn at(&self, x: f32) -> f32 {
         self.a0 + self.dx * x + self.dyy
+    }
+    /// The 24-bit depth at pixel `x` of the row (the plane being a depth plane).
+    #[inline(always)]
+    pub(crate) fn depth_at(&self, x: i64) -> u32 {
+        depth_to_fixed(self.at(x as i32 as f32))
     }
 }
 
@@ -178,8 +185,7 @@ impl Perspective {
     /// which packing clamps away), and `1 / w` with a non-zero `a0` is `a0` exactly.
     #[inline]
     pub fn constant(&self) -> Option<[f32; 4]> {
-        let flat = |p: &Plane| p.dx == 0.0 && p.dy == 0.0;
-        if self.inv_w.a0 == 0.0 || !flat(&self.inv_w) || !self.color.iter().all(flat) {
+        if self.inv_w.a0 == 0.0 || !self.inv_w.is_flat() || !self.color.iter().all(Plane::is_flat) {
             return None;
         }
         let w = 1.0 / self.inv_w.a0;
@@ -192,8 +198,10 @@ impl Affine {
     /// vertex colours), `None` otherwise; exact as [`Perspective::constant`].
     #[inline]
     pub fn constant(&self) -> Option<[f32; 4]> {
-        let flat = |p: &Plane| p.dx == 0.0 && p.dy == 0.0;
-        self.0.iter().all(flat).then(|| self.0.map(|p| p.a0))
+        self.0
+            .iter()
+            .all(Plane::is_flat)
+            .then(|| self.0.map(|p| p.a0))
     }
 }
 
@@ -639,7 +647,7 @@ fn fill_small<S: Shader, D: DepthTest, B: Blend>(
     // A depth plane with zero gradients gives every pixel `depth_to_fixed(a0)` (`dx x`
     // and `dy y` are signed zeros, which only the clamp in `depth_to_fixed` can see), and
     // a uniform shader one packed colour: both are then found once per triangle.
-    let z_const = (D::ENABLED && z.dx == 0.0 && z.dy == 0.0).then(|| depth_to_fixed(z.a0));
+    let z_const = (D::ENABLED && z.is_flat()).then(|| depth_to_fixed(z.a0));
     let c_uniform = shader.uniform();
     let mut left = [
         e0.at(cov.x0, cov.y0),
@@ -753,7 +761,7 @@ fn step_span(c: [i64; 3], s: [i64; 3], x0: i64, x1: i64) -> (i64, i64) {
 /// The fixed-point depths of the row pixels `x ..= x + zs.len() - 1` (nothing to do when
 /// the depth test is off).
 #[inline(always)]
-fn span_depth<D: DepthTest>(zr: &RowPlane, x: i64, zs: &mut [u32]) {
+pub(crate) fn span_depth<D: DepthTest>(zr: &RowPlane, x: i64, zs: &mut [u32]) {
     if !D::ENABLED {
         return;
     }

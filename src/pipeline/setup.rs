@@ -108,6 +108,12 @@ impl Plane {
     pub fn at(&self, x: f32, y: f32) -> f32 {
         self.a0 + self.dx * x + self.dy * y
     }
+    /// Whether both gradients are zero: then, for finite pixel coordinates, `at` gives
+    /// `a0` everywhere (up to the sign of a zero `a0`).
+    #[inline(always)]
+    pub fn is_flat(&self) -> bool {
+        self.dx == 0.0 && self.dy == 0.0
+    }
     /// A constant.
     pub fn constant(v: f32) -> Plane {
         Plane {
