@@ -311,7 +311,9 @@ fn uses_gl_lighting(opts: &RenderOptions) -> bool {
     opts.mode.is_shaded() && (opts.lighting == Lighting::Gl || opts.mode == Mode::Phong)
 }
 
-fn validate(scene: &Scene, opts: &RenderOptions) -> Result<(), RenderError> {
+/// Checks that `scene` can be rendered with `opts`, and returns the projection it is
+/// rendered with ([`frustum_for`]).
+fn validate(scene: &Scene, opts: &RenderOptions) -> Result<[f64; 6], RenderError> {
     if opts.width == 0 || opts.height == 0 || opts.width > 16384 || opts.height > 16384 {
         return Err(RenderError::Size {
             width: opts.width,
@@ -353,7 +355,8 @@ fn fits_f32(v: f64) -> bool {
 /// values to `float` (GL 1.5 section 2.1.1), where beyond `f32::MAX` they become
 /// infinities and the primitives that use them vanish or the call is refused. The
 /// projection's planes must also stay distinct in single precision.
-fn validate_single_precision(scene: &Scene, opts: &RenderOptions) -> Result<(), RenderError> {
+/// Returns the projection of [`frustum_for`] when it fits, too.
+fn validate_single_precision(scene: &Scene, opts: &RenderOptions) -> Result<[f64; 6], RenderError> {
     let out = |what: String| Err(RenderError::SinglePrecision { what });
     for o in &scene.objects {
         for (i, p) in o.world.iter().enumerate() {
@@ -380,7 +383,8 @@ fn validate_single_precision(scene: &Scene, opts: &RenderOptions) -> Result<(), 
             ));
         }
     }
-    let frustum = frustum_for(scene, opts.width, opts.height).map(|v| v as f32);
+    let projection = frustum_for(scene, opts.width, opts.height);
+    let frustum = projection.map(|v| v as f32);
     let [l, r, b, t, n, f] = frustum;
     let distinct = l < r && b < t && 0.0 < n && n < f;
     let fits = frustum.iter().all(|v| v.is_finite())
@@ -394,7 +398,7 @@ fn validate_single_precision(scene: &Scene, opts: &RenderOptions) -> Result<(), 
             v.scrn_dist, v.rho
         ));
     }
-    Ok(())
+    Ok(projection)
 }
 
 fn f4(v: [f64; 3], w: f64) -> [f32; 4] {
@@ -455,14 +459,25 @@ pub fn render<G: Gl + ?Sized>(
     opts: &RenderOptions,
     gl: &mut G,
 ) -> Result<(), RenderError> {
-    validate(scene, opts)?;
+    let projection = validate(scene, opts)?;
+    draw(scene, opts, projection, gl)
+}
+
+/// [`render`] once `scene` and `opts` are validated, with the projection `validate`
+/// returned.
+fn draw<G: Gl + ?Sized>(
+    scene: &Scene,
+    opts: &RenderOptions,
+    projection: [f64; 6],
+    gl: &mut G,
+) -> Result<(), RenderError> {
     let gl_lighting = uses_gl_lighting(opts);
     gl.viewport(0, 0, opts.width as GLsizei, opts.height as GLsizei);
     gl.clear_color(0.0, 0.0, 0.0, 1.0);
     gl.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     gl.matrix_mode(GL_PROJECTION);
     gl.load_identity();
-    let [l, r, b, t, n, f] = frustum_for(scene, opts.width, opts.height);
+    let [l, r, b, t, n, f] = projection;
     gl.frustum(l, r, b, t, n, f);
     gl.matrix_mode(GL_MODELVIEW);
     gl.load_matrixd(&viewing_matrix(&scene.view));
@@ -576,10 +591,10 @@ pub fn render_to_image(
     scene: &Scene,
     opts: &RenderOptions,
 ) -> Result<image::RgbaImage, RenderError> {
-    validate(scene, opts)?;
+    let projection = validate(scene, opts)?;
     let mut ctx = crate::Context::new(opts.width, opts.height)
         .map_err(|e| RenderError::Context(e.to_string()))?;
-    render(scene, opts, &mut ctx)?;
+    draw(scene, opts, projection, &mut ctx)?;
     if let Some(u) = ctx.unmodelled() {
         return Err(RenderError::Context(u.to_string()));
     }
