@@ -16,6 +16,7 @@
 //! `LP_NUM_THREADS=0` (on the calling thread) and with its default threads (EGL), and
 //! softpipe (OSMesa). Mesa is optional: without it only minigl rows are printed.
 
+use crate::report::escape;
 use minigl::gl::*;
 use minigl::lecture::{render, Lighting, Mode, RenderOptions, Scene};
 use minigl::{Context, Gl, Profile};
@@ -430,15 +431,15 @@ fn memory_in_child(w: Workload) -> Result<Memory, String> {
         .output()
         .map_err(|e| format!("memory probe: {e}"))?;
     let text = String::from_utf8_lossy(&out.stdout);
+    let bytes = |v: &str| {
+        v.parse::<u64>()
+            .map_err(|_| format!("memory probe printed {text:?}"))
+    };
     let mut it = text.split_whitespace();
     match (it.next(), it.next(), it.next()) {
         (Some("memory"), Some(peak), Some(fb)) if out.status.success() => Ok(Memory {
-            peak_bytes: peak
-                .parse()
-                .map_err(|_| format!("memory probe printed {text:?}"))?,
-            framebuffer_bytes: fb
-                .parse()
-                .map_err(|_| format!("memory probe printed {text:?}"))?,
+            peak_bytes: bytes(peak)?,
+            framebuffer_bytes: bytes(fb)?,
         }),
         _ => Err(format!(
             "memory probe failed: {}",
@@ -922,13 +923,6 @@ pub fn plot_rgb(rows: &[Row], font: Option<&'static str>) -> Result<Vec<u8>, Str
     Ok(buf)
 }
 
-fn html_escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
-
 /// The rows as a CSV (one header line).
 pub fn to_csv(rows: &[Row]) -> String {
     let mut csv =
@@ -971,7 +965,7 @@ pub fn to_html(rows: &[Row], png: &str) -> String {
     s.push_str(&format!(
         "<p><img src=\"{}\" width=\"{}\" height=\"{}\" alt=\"ms per frame (log scale) \
          against max |&Delta;| against llvmpipe, one point per row\"></p>\n",
-        html_escape(png),
+        escape(png),
         PLOT_SIZE.0,
         PLOT_SIZE.1
     ));
@@ -990,13 +984,13 @@ pub fn to_html(rows: &[Row], png: &str) -> String {
         s.push_str(&format!(
             "<tr><td class=\"t\">{}</td><td class=\"t\">{}</td><td class=\"t\">{}</td>\
              <td>{}</td><td>{:.2}</td><td>{:.1} {}</td><td>{}</td>{}{}</tr>\n",
-            html_escape(r.workload),
-            html_escape(r.renderer),
-            html_escape(&r.profile),
+            escape(r.workload),
+            escape(r.renderer),
+            escape(&r.profile),
             threads_text(r.threads),
             r.ms_per_frame,
             r.rate.1,
-            html_escape(r.rate.0),
+            escape(r.rate.0),
             r.ratio.map_or("-".to_string(), |x| format!("{x:.3}")),
             diff_cells(r.vs_llvmpipe),
             diff_cells(r.vs_reference),
@@ -1004,7 +998,7 @@ pub fn to_html(rows: &[Row], png: &str) -> String {
     }
     s.push_str("</table>\n");
     for line in memory_lines(rows).lines() {
-        s.push_str(&format!("<p>{}</p>\n", html_escape(line)));
+        s.push_str(&format!("<p>{}</p>\n", escape(line)));
     }
     s.push_str("<p>The rows as CSV: <a href=\"bench.csv\">bench.csv</a>.</p>\n</body>\n</html>\n");
     s
