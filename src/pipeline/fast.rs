@@ -174,20 +174,13 @@ pub fn fill_fixed<D: DepthTest, B: Blend>(
     }
     let edges = &cov.edges;
     for y in cov.y0..=cov.y1 {
-        let Some((color_row, depth_row)) = rows.row(y) else {
-            continue;
-        };
         let c = edges.each_ref().map(|e| e.at(cov.x0, y));
         let (lo, hi) = row_span(edges, c, cov.x0, cov.x1);
         if lo > hi || lo < 0 {
             continue;
         }
         let n = (hi - lo + 1) as usize;
-        let xs = lo as usize;
-        let (Some(depth), Some(color)) = (
-            depth_row.get_mut(xs..xs + n),
-            color_row.get_mut(xs * 4..(xs + n) * 4),
-        ) else {
+        let Some((color, depth)) = rows.span(y, lo as usize, n) else {
             continue;
         };
         let fy = y as f32;
@@ -195,8 +188,7 @@ pub fn fill_fixed<D: DepthTest, B: Blend>(
             staged::<D, B>(target, z, fy, lo, shader, depth, color);
             continue;
         };
-        let Ok(words) = bytemuck::try_cast_slice_mut::<u8, u32>(color) else {
-            let color = color_row.get_mut(xs * 4..(xs + n) * 4).unwrap_or_default();
+        let Ok(words) = bytemuck::try_cast_slice_mut::<u8, u32>(&mut *color) else {
             staged::<D, B>(target, z, fy, lo, shader, depth, color);
             continue;
         };
@@ -270,6 +262,8 @@ fn fill_flat_small<D: DepthTest, B: Blend, const Z_CONST: bool>(
             left[1] + e1.step_y,
             left[2] + e2.step_y,
         ];
+        // Sliced from the row rather than by `Rows::span`: measured 1% fewer
+        // instructions on W4 in this loop.
         let Some((color_row, depth_row)) = rows.row(y) else {
             continue;
         };

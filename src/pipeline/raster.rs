@@ -464,7 +464,7 @@ impl<'s, 'a> Rows<'s, 'a> {
     /// when the row is not writable here or the pixels leave it: the sub-slices of
     /// [`Rows::row`], found with one bounds check each instead of two.
     #[inline]
-    fn span(&mut self, y: i64, x: usize, n: usize) -> Option<(&mut [u8], &mut [u32])> {
+    pub(crate) fn span(&mut self, y: i64, x: usize, n: usize) -> Option<(&mut [u8], &mut [u32])> {
         let y = usize::try_from(y).ok()?;
         let w = self.width;
         if x.checked_add(n)? > w {
