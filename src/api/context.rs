@@ -101,6 +101,10 @@ pub struct Context {
     /// Rendering profile and rasterizer threads (`crate::profile`).
     pub(crate) profile: crate::profile::Profile,
     pub(crate) threads: usize,
+    /// False for a window without a depth buffer: the depth test then always passes and
+    /// nothing is written (GL 1.5 section 4.1.5), as for an OSMesa or GLUT window made
+    /// without depth bits.
+    pub(crate) has_depth: bool,
 }
 
 /// Most vertices one `glBegin`/`glEnd` may hold (about 1.2 GiB of vertex data);
@@ -128,7 +132,45 @@ impl Context {
             unmodelled_caps: Vec::new(),
             profile: crate::profile::Profile::Exact,
             threads: 1,
+            has_depth: true,
         })
+    }
+
+    /// Gives the window a new `width` × `height` framebuffer (all zero colour, depth 1.0),
+    /// keeping every GL state, the viewport and scissor box included, as a window system
+    /// does when the drawable behind a context changes size. Errors as [`Context::new`].
+    pub fn resize(&mut self, width: u32, height: u32) -> Result<(), ContextError> {
+        if width == 0 || height == 0 {
+            return Err(ContextError::ZeroSize { width, height });
+        }
+        if width > MAX_VIEWPORT_DIM || height > MAX_VIEWPORT_DIM {
+            return Err(ContextError::TooLarge { width, height });
+        }
+        if (width, height) != (self.fb.width, self.fb.height) {
+            self.fb = Framebuffer::new(width, height);
+        }
+        Ok(())
+    }
+
+    /// Whether the window has a depth buffer (true unless [`Context::set_depth_buffer`]
+    /// removed it).
+    pub fn has_depth_buffer(&self) -> bool {
+        self.has_depth
+    }
+
+    /// Gives the window a depth buffer or takes it away. Without one, `GL_DEPTH_BITS` is 0,
+    /// the depth test passes every fragment and writes nothing, and clearing depth does
+    /// nothing (GL 1.5 section 4.1.5: "if there is no depth buffer, it is as if the depth
+    /// test always passes").
+    pub fn set_depth_buffer(&mut self, present: bool) {
+        self.has_depth = present;
+        self.invalidate();
+    }
+
+    /// The depth buffer for writing by a window system that hands it to its user
+    /// (`OSMesaGetDepthBuffer`), 24-bit values, bottom row first.
+    pub fn depth_buffer_mut(&mut self) -> &mut [u32] {
+        &mut self.fb.depth
     }
 
     /// Framebuffer width.

@@ -248,7 +248,7 @@ impl Context {
             GL_MAX_VIEWPORT_DIMS => GetValue::Int(vec![i64::from(MAX_VIEWPORT_DIM); 2]),
             GL_SUBPIXEL_BITS => i(i64::from(SUBPIXEL_BITS)),
             GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => i(8),
-            GL_DEPTH_BITS => i(24),
+            GL_DEPTH_BITS => i(if self.has_depth { 24 } else { 0 }),
             GL_POINT_SIZE_RANGE | GL_LINE_WIDTH_RANGE => GetValue::Float(vec![1.0, 255.0]),
             _ => {
                 // Capabilities are queryable through glGet too (GL 1.5 section 6.1.1).

@@ -228,7 +228,7 @@ impl Context {
                 }
             }
         }
-        if mask & GL_DEPTH_BUFFER_BIT != 0 && self.state.depth_mask {
+        if mask & GL_DEPTH_BUFFER_BIT != 0 && self.state.depth_mask && self.has_depth {
             let d = (self.state.clear_depth * f64::from(DEPTH_MAX)).round() as u32;
             for y in y0..y1 {
                 self.fb.depth[y as usize * w + x0 as usize..y as usize * w + x1 as usize].fill(d);

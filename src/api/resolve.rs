@@ -128,12 +128,12 @@ impl Context {
             // Mesa interpolates perspective-correctly whatever the hint (GL 1.5 section 5.6: hints
             // may be ignored); the `fast` profile takes GL_FASTEST's screen-linear interpolation.
             perspective: self.profile != crate::profile::Profile::Fast,
-            depth: if st.depth_test {
+            depth: if st.depth_test && self.has_depth {
                 DepthMode::Test(st.depth_func)
             } else {
                 DepthMode::Off
             },
-            depth_write: st.depth_mask,
+            depth_write: st.depth_mask && self.has_depth,
             blend,
             color_mask: color_write_mask(st.color_mask),
             // Sizes are clamped to the implementation's range (GL 1.5 sections 3.3, 3.4;

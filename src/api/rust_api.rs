@@ -102,6 +102,18 @@ impl From<Primitive> for GLenum {
 }
 
 impl Context {
+    /// Records `error` as a GL command does (kept unless an earlier error is unread), for
+    /// a window-system layer that rejects a call before it reaches minigl (e.g. a null
+    /// pointer handed to a C entry point).
+    pub fn report_error(&mut self, error: GlError) {
+        self.set_error(error.to_gl());
+    }
+
+    /// The error flag without reading it (`glGetError` would return and clear it).
+    pub fn pending_error(&self) -> GLenum {
+        self.error
+    }
+
     /// Reads and clears the error flag: `Err` with the first error since the last read.
     pub fn check_error(&mut self) -> Result<(), GlError> {
         match GlError::from_gl(self.get_error()) {

@@ -31,6 +31,8 @@ use crate::Gl;
 pub struct Recorder<G: Gl> {
     inner: G,
     calls: Vec<Call>,
+    /// Calls handed out by [`Recorder::take_calls`].
+    taken: usize,
 }
 
 impl<G: Gl> Recorder<G> {
@@ -39,6 +41,7 @@ impl<G: Gl> Recorder<G> {
         Recorder {
             inner,
             calls: Vec::new(),
+            taken: 0,
         }
     }
 
@@ -64,6 +67,13 @@ impl<G: Gl> Recorder<G> {
     /// The wrapped `Gl`, mutably (calls made on it directly are not recorded).
     pub fn inner_mut(&mut self) -> &mut G {
         &mut self.inner
+    }
+
+    /// Takes the calls recorded so far, leaving none (for writing a long recording as it
+    /// goes); later calls keep their line numbers counted from the start.
+    pub fn take_calls(&mut self) -> Vec<Call> {
+        self.taken += self.calls.len();
+        std::mem::take(&mut self.calls)
     }
 
     /// Ends recording and gives back the wrapped `Gl`.
@@ -105,7 +115,7 @@ impl<G: Gl> Recorder<G> {
                 _ => {}
             }
         }
-        let line = self.calls.len() + 2;
+        let line = self.taken + self.calls.len() + 2;
         self.calls.push(Call { func, args, line });
     }
 }
