@@ -1,0 +1,481 @@
+//! The C programs of `examples/c/`, compiled with the system compiler and run three ways:
+//!
+//! - **reference**: built against real Mesa and run on it (OSMesa programs on
+//!   `libOSMesa`; GLUT programs on freeglut under Xvfb, their frames taken by the
+//!   preloaded `tests/c/capture.c` at the points minigl's headless GLUT takes them);
+//! - **preloaded**: the same binary with `LD_PRELOAD=libminigl_c.so`, no display;
+//! - **linked**: built with minigl's own headers against `libminigl_c.so` alone.
+//!
+//! Every frame of the two minigl runs is compared with the reference under the class
+//! the program's first line names (`/* minigl-test: KIND CLASS key=value… */`, classes
+//! as in the conformance corpus). Keys: `bg=R,G,B` the clear colour (for coverage),
+//! `frames=N` GLUT frames, `glu=system` link the system's libGLU in the linked build
+//! too, `stdout=same` the program's output must equal the reference's, `needs=F,…`
+//! features whose functions must be modelled for the program to run (it is skipped,
+//! saying so, while one of them is a reporting stub).
+//!
+//! The table of results is printed and written to `target/c-programs.md`.
+
+use image::RgbaImage;
+use minigl_cli::compare::{compare, Class};
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// Longest a reference program may run (freeglut never exits by itself).
+const RUN_LIMIT: Duration = Duration::from_secs(30);
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// The directory holding `libminigl_c.so` (the test binary's profile directory).
+fn lib_dir() -> PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    exe.parent().unwrap().parent().unwrap().to_path_buf()
+}
+
+#[derive(Debug, Clone)]
+struct Program {
+    name: String,
+    path: PathBuf,
+    glut: bool,
+    class: Class,
+    bg: [u8; 4],
+    frames: usize,
+    system_glu: bool,
+    same_stdout: bool,
+    needs: Vec<String>,
+}
+
+fn parse_program(path: &Path) -> Option<Program> {
+    let text = std::fs::read_to_string(path).ok()?;
+    let first = text.lines().next()?;
+    let meta = first.strip_prefix("/* minigl-test:")?.strip_suffix("*/")?;
+    let mut words = meta.split_whitespace();
+    let kind = words.next()?;
+    let class = match words.next()? {
+        "EXACT" => Class::Exact,
+        "SHADED" => Class::Shaded,
+        "LOOSE" => Class::Loose,
+        other => panic!("{}: unknown class {other}", path.display()),
+    };
+    let mut p = Program {
+        name: path.file_stem()?.to_string_lossy().into_owned(),
+        path: path.to_path_buf(),
+        glut: kind == "glut",
+        class,
+        bg: [0, 0, 0, 255],
+        frames: 1,
+        system_glu: false,
+        same_stdout: false,
+        needs: Vec::new(),
+    };
+    for w in words {
+        let (k, v) = w.split_once('=').unwrap_or((w, ""));
+        match k {
+            "bg" => {
+                let c: Vec<u8> = v.split(',').map(|x| x.parse().unwrap()).collect();
+                p.bg = [c[0], c[1], c[2], 255];
+            }
+            "frames" => p.frames = v.parse().unwrap(),
+            "glu" => p.system_glu = v == "system",
+            "stdout" => p.same_stdout = v == "same",
+            "needs" => p.needs = v.split(',').map(str::to_string).collect(),
+            _ => panic!("{}: unknown key {k}", path.display()),
+        }
+    }
+    Some(p)
+}
+
+/// The function whose being modelled stands for a feature of `needs=`.
+fn feature_function(feature: &str) -> (&'static str, &'static str) {
+    match feature {
+        "lists" => ("glNewList", "display lists"),
+        "arrays" => ("glDrawArrays", "vertex arrays"),
+        "quadrics" => ("gluSphere", "GLU quadrics"),
+        "shapes" => ("glutSolidSphere", "GLUT shapes"),
+        other => panic!("unknown feature {other}"),
+    }
+}
+
+fn missing_features(p: &Program) -> Vec<&'static str> {
+    p.needs
+        .iter()
+        .map(|f| feature_function(f))
+        .filter(|(func, _)| minigl_c::unmodelled::STUBBED.contains(func))
+        .map(|(_, what)| what)
+        .collect()
+}
+
+fn cc(p: &Program, out: &Path, minigl: bool) -> Result<(), String> {
+    let mut cmd = Command::new("cc");
+    cmd.arg("-O1").arg("-o").arg(out).arg(&p.path);
+    cmd.arg("-I").arg(repo().join("examples/c"));
+    if minigl {
+        let lib = lib_dir();
+        cmd.arg("-I").arg(repo().join("crates/capi/include"));
+        cmd.arg(format!("-L{}", lib.display()))
+            .arg("-lminigl_c")
+            .arg(format!("-Wl,-rpath,{}", lib.display()));
+        if p.system_glu {
+            cmd.arg("-lGLU");
+        }
+    } else if p.glut {
+        cmd.args(["-lglut", "-lGLU", "-lGL"]);
+    } else {
+        cmd.args(["-lOSMesa", "-lGLU"]);
+    }
+    cmd.arg("-lm");
+    let o = cmd.output().map_err(|e| format!("cc: {e}"))?;
+    if !o.status.success() {
+        return Err(format!(
+            "cc failed for {}:\n{}",
+            out.display(),
+            String::from_utf8_lossy(&o.stderr)
+        ));
+    }
+    Ok(())
+}
+
+/// Runs `cmd` to its end or for [`RUN_LIMIT`]; returns (exit status or None if it was
+/// stopped, stdout).
+fn run(mut cmd: Command) -> (Option<i32>, String, String) {
+    let dir = std::env::temp_dir();
+    let stamp = format!("{}-{:?}", std::process::id(), Instant::now());
+    let out_path = dir.join(format!(
+        "minigl-c-out-{}",
+        stamp.replace(|c: char| !c.is_ascii_alphanumeric(), "")
+    ));
+    let err_path = out_path.with_extension("err");
+    cmd.stdout(std::fs::File::create(&out_path).unwrap());
+    cmd.stderr(std::fs::File::create(&err_path).unwrap());
+    cmd.stdin(Stdio::null());
+    let mut child: Child = cmd.spawn().expect("spawn");
+    let start = Instant::now();
+    let status = loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            break s.code();
+        }
+        if start.elapsed() > RUN_LIMIT {
+            let _ = child.kill();
+            let _ = child.wait();
+            break None;
+        }
+        std::thread::sleep(Duration::from_millis(5));
+    };
+    let out = std::fs::read_to_string(&out_path).unwrap_or_default();
+    let err = std::fs::read_to_string(&err_path).unwrap_or_default();
+    let _ = std::fs::remove_file(&out_path);
+    let _ = std::fs::remove_file(&err_path);
+    (status, out, err)
+}
+
+/// A frame as RGBA with opaque alpha (frames are compared on colour alone: a GLUT
+/// window without `GLUT_ALPHA` has no alpha to compare).
+fn read_image(path: &Path) -> Option<RgbaImage> {
+    let rgb = image::open(path).ok()?.to_rgb8();
+    let mut out = RgbaImage::new(rgb.width(), rgb.height());
+    for (x, y, p) in rgb.enumerate_pixels() {
+        out.put_pixel(x, y, image::Rgba([p[0], p[1], p[2], 255]));
+    }
+    Some(out)
+}
+
+/// An Xvfb server for the GLUT references, stopped on drop.
+struct Xvfb {
+    child: Child,
+    display: String,
+}
+
+impl Xvfb {
+    fn start() -> Xvfb {
+        let n = 90 + std::process::id() % 200;
+        let display = format!(":{n}");
+        let child = Command::new("Xvfb")
+            .arg(&display)
+            .args(["-screen", "0", "1024x768x24", "-nolisten", "tcp"])
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("Xvfb (apt-get install xvfb) runs the freeglut references");
+        let socket = PathBuf::from(format!("/tmp/.X11-unix/X{n}"));
+        let start = Instant::now();
+        while !socket.exists() && start.elapsed() < Duration::from_secs(10) {
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        assert!(socket.exists(), "Xvfb {display} did not start");
+        Xvfb { child, display }
+    }
+}
+
+impl Drop for Xvfb {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+fn capture_lib(dir: &Path) -> PathBuf {
+    let out = dir.join("libcapture.so");
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/c/capture.c");
+    let o = Command::new("cc")
+        .args(["-shared", "-fPIC", "-O1", "-o"])
+        .arg(&out)
+        .arg(src)
+        .args(["-ldl", "-lglut", "-lGL"])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    out
+}
+
+/// One run's frames (and stdout).
+struct Frames {
+    images: Vec<RgbaImage>,
+    stdout: String,
+}
+
+fn frames_of(
+    run: (Option<i32>, String, String),
+    dir: &Path,
+    prefix: &str,
+    ext: &str,
+    what: &str,
+    want: usize,
+    glut: bool,
+) -> Result<Frames, String> {
+    let (status, stdout, stderr) = run;
+    if !glut && status != Some(0) {
+        return Err(format!("{what} exited with {status:?}: {stderr}"));
+    }
+    if glut && status.is_some() && status != Some(0) {
+        return Err(format!("{what} exited with {status:?}: {stderr}"));
+    }
+    let mut images = Vec::new();
+    for i in 1..=want {
+        let path = if glut {
+            dir.join(format!("{prefix}-{i:04}.{ext}"))
+        } else {
+            dir.join(format!("{prefix}.{ext}"))
+        };
+        match read_image(&path) {
+            Some(img) => images.push(img),
+            None if i == 1 => {
+                return Err(format!(
+                    "{what} wrote no frame {}: {stderr}",
+                    path.display()
+                ))
+            }
+            None => break,
+        }
+        if !glut {
+            break;
+        }
+    }
+    Ok(Frames { images, stdout })
+}
+
+struct Outcome {
+    name: String,
+    linked: Result<Vec<usize>, String>,
+    preloaded: Result<Vec<usize>, String>,
+    skipped: Option<String>,
+}
+
+fn check(
+    p: &Program,
+    reference: &Frames,
+    ours: Result<Frames, String>,
+) -> Result<Vec<usize>, String> {
+    let ours = ours?;
+    if ours.images.len() != reference.images.len() {
+        return Err(format!(
+            "{} frames, the reference has {}",
+            ours.images.len(),
+            reference.images.len()
+        ));
+    }
+    if p.same_stdout && ours.stdout != reference.stdout {
+        return Err(format!(
+            "stdout differs:\n--- minigl\n{}--- Mesa\n{}",
+            ours.stdout, reference.stdout
+        ));
+    }
+    let mut differing = Vec::new();
+    for (i, (a, b)) in ours.images.iter().zip(&reference.images).enumerate() {
+        let c = compare(p.class, a, b, p.bg);
+        if !c.passed() {
+            return Err(format!("frame {}: {}", i + 1, c.failures.join("; ")));
+        }
+        differing.push(c.metrics.differing);
+    }
+    Ok(differing)
+}
+
+fn run_program(p: &Program, work: &Path, xvfb: Option<&Xvfb>, capture: Option<&Path>) -> Outcome {
+    let dir = work.join(&p.name);
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut outcome = Outcome {
+        name: p.name.clone(),
+        linked: Err("not run".into()),
+        preloaded: Err("not run".into()),
+        skipped: None,
+    };
+    let missing = missing_features(p);
+    if !missing.is_empty() {
+        outcome.skipped = Some(format!(
+            "needs {} (still reporting stubs in minigl)",
+            missing.join(", ")
+        ));
+        return outcome;
+    }
+    let (mesa_bin, minigl_bin) = (dir.join("mesa"), dir.join("minigl"));
+    if let Err(e) = cc(p, &mesa_bin, false) {
+        outcome.linked = Err(e.clone());
+        outcome.preloaded = Err(e);
+        return outcome;
+    }
+    let lib = lib_dir().join("libminigl_c.so");
+    let frames = p.frames.to_string();
+    let (ref_prefix, ref_ext) = ("mesa", "ppm");
+    let reference = {
+        let mut cmd = Command::new(&mesa_bin);
+        cmd.current_dir(&dir).env("GALLIUM_DRIVER", "llvmpipe");
+        if p.glut {
+            let x = xvfb.expect("Xvfb for GLUT programs");
+            cmd.env("DISPLAY", &x.display)
+                .env("LD_PRELOAD", capture.unwrap())
+                .env("CAPTURE_OUTPUT", dir.join("mesa-%04d.ppm"))
+                .env("CAPTURE_FRAMES", &frames);
+        } else {
+            cmd.arg(dir.join("mesa.ppm"));
+        }
+        frames_of(
+            run(cmd),
+            &dir,
+            ref_prefix,
+            ref_ext,
+            "the Mesa build",
+            p.frames,
+            p.glut,
+        )
+    };
+    let reference = match reference {
+        Ok(r) => r,
+        Err(e) => {
+            outcome.linked = Err(format!("reference: {e}"));
+            outcome.preloaded = Err(format!("reference: {e}"));
+            return outcome;
+        }
+    };
+    let minigl_run = |bin: &Path, prefix: &str, preload: bool| {
+        let mut cmd = Command::new(bin);
+        cmd.current_dir(&dir)
+            .env_remove("DISPLAY")
+            .env("MINIGL_QUIET", "1");
+        if preload {
+            cmd.env("LD_PRELOAD", &lib);
+        }
+        if p.glut {
+            cmd.env("MINIGLUT_OUTPUT", dir.join(format!("{prefix}-%04d.png")))
+                .env("MINIGLUT_FRAMES", &frames);
+        } else {
+            cmd.arg(dir.join(format!("{prefix}.png.ppm")));
+        }
+        let ext = if p.glut { "png" } else { "png.ppm" };
+        frames_of(
+            run(cmd),
+            &dir,
+            prefix,
+            ext,
+            "the minigl run",
+            p.frames,
+            p.glut,
+        )
+    };
+    outcome.preloaded = check(p, &reference, minigl_run(&mesa_bin, "preloaded", true));
+    outcome.linked = match cc(p, &minigl_bin, true) {
+        Ok(()) => check(p, &reference, minigl_run(&minigl_bin, "linked", false)),
+        Err(e) => Err(e),
+    };
+    outcome
+}
+
+fn cell(r: &Result<Vec<usize>, String>) -> String {
+    match r {
+        Ok(_) => "yes".into(),
+        Err(_) => "FAILS".into(),
+    }
+}
+
+fn diff_cell(o: &Outcome) -> String {
+    let fmt = |r: &Result<Vec<usize>, String>| match r {
+        Ok(v) => v
+            .iter()
+            .map(|d| d.to_string())
+            .collect::<Vec<_>>()
+            .join("/"),
+        Err(_) => "-".into(),
+    };
+    format!("{} / {}", fmt(&o.linked), fmt(&o.preloaded))
+}
+
+#[test]
+fn c_programs_match_mesa_linked_and_preloaded() {
+    let dir = repo().join("examples/c");
+    let mut programs: Vec<Program> = std::fs::read_dir(&dir)
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|e| e == "c"))
+        .filter_map(|p| parse_program(&p))
+        .collect();
+    programs.sort_by(|a, b| a.name.cmp(&b.name));
+    let filter = std::env::var("MINIGL_C_FILTER").unwrap_or_default();
+    assert!(
+        !filter.is_empty() || programs.len() >= 25,
+        "{} C programs under examples/c",
+        programs.len()
+    );
+    let work = std::env::temp_dir().join(format!("minigl-c-programs-{}", std::process::id()));
+    std::fs::create_dir_all(&work).unwrap();
+    let any_glut = programs
+        .iter()
+        .any(|p| p.glut && missing_features(p).is_empty());
+    let xvfb = any_glut.then(Xvfb::start);
+    let capture = any_glut.then(|| capture_lib(&work));
+    let outcomes: Vec<Outcome> = programs
+        .iter()
+        .filter(|p| p.name.contains(&filter))
+        .map(|p| run_program(p, &work, xvfb.as_ref(), capture.as_deref()))
+        .collect();
+    let mut table = String::from(
+        "| program | linked | preloaded | pixels differing vs Mesa (linked / preloaded, per frame) |\n|---|---|---|---|\n",
+    );
+    let mut failures = Vec::new();
+    for o in &outcomes {
+        if let Some(why) = &o.skipped {
+            table.push_str(&format!("| {} | skipped | skipped | {why} |\n", o.name));
+            continue;
+        }
+        table.push_str(&format!(
+            "| {} | {} | {} | {} |\n",
+            o.name,
+            cell(&o.linked),
+            cell(&o.preloaded),
+            diff_cell(o)
+        ));
+        for (how, r) in [("linked", &o.linked), ("preloaded", &o.preloaded)] {
+            if let Err(e) = r {
+                failures.push(format!("{} ({how}): {e}", o.name));
+            }
+        }
+    }
+    println!("{table}");
+    let _ = std::fs::write(lib_dir().join("../c-programs.md"), &table);
+    if failures.is_empty() {
+        let _ = std::fs::remove_dir_all(&work);
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n\n"));
+}
