@@ -204,6 +204,11 @@ impl Context {
         image::RgbaImage::from_raw(w, h, top_down).expect("buffer has width*height*4 bytes")
     }
 
+    /// True between `glBegin` and `glEnd`.
+    pub fn inside_primitive(&self) -> bool {
+        self.begin_mode.is_some()
+    }
+
     /// The first use of a GL feature outside the modelled subset, if any.
     pub fn unmodelled(&self) -> Option<&Unmodelled> {
         self.unmodelled.as_ref()

@@ -15,6 +15,7 @@
 //! `unsafe` lives only in this crate, at the C boundary; each block says why it is sound.
 
 pub mod buffer;
+pub mod composite;
 pub mod context;
 pub mod gl_exports;
 pub mod glu;

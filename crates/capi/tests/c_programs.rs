@@ -29,10 +29,11 @@ fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
-/// The directory holding `libminigl_c.so` (the test binary's profile directory).
+/// The directory holding the `libminigl_c.so` cargo built for this test run (`deps/`
+/// beside the test binary: `cargo test` does not copy it up to the profile directory).
 fn lib_dir() -> PathBuf {
     let exe = std::env::current_exe().unwrap();
-    exe.parent().unwrap().parent().unwrap().to_path_buf()
+    exe.parent().unwrap().to_path_buf()
 }
 
 #[derive(Debug, Clone)]
@@ -151,6 +152,9 @@ fn run(mut cmd: Command) -> (Option<i32>, String, String) {
     cmd.stdout(std::fs::File::create(&out_path).unwrap());
     cmd.stderr(std::fs::File::create(&err_path).unwrap());
     cmd.stdin(Stdio::null());
+    // cargo's LD_LIBRARY_PATH names the profile directory, whose libminigl_c.so may be
+    // an older build than the one in deps/ the programs are linked with.
+    cmd.env_remove("LD_LIBRARY_PATH");
     let mut child: Child = cmd.spawn().expect("spawn");
     let start = Instant::now();
     let status = loop {
@@ -473,7 +477,7 @@ fn c_programs_match_mesa_linked_and_preloaded() {
         }
     }
     println!("{table}");
-    let _ = std::fs::write(lib_dir().join("../c-programs.md"), &table);
+    let _ = std::fs::write(lib_dir().join("../../c-programs.md"), &table);
     if failures.is_empty() {
         let _ = std::fs::remove_dir_all(&work);
     }
