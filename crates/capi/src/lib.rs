@@ -24,6 +24,7 @@ pub mod guard;
 pub mod osmesa;
 pub mod procs;
 pub mod strings;
+pub mod through_c;
 pub mod trace;
 pub mod unmodelled;
 

@@ -10,7 +10,8 @@ fn run_scene(out: &Path, lib_dir: Option<&Path>) -> String {
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/python/lit_scene.py");
     let mut cmd = Command::new("python3");
     cmd.arg(script).arg(out).env("PYOPENGL_PLATFORM", "osmesa");
-    cmd.env("MINIGL_QUIET", "1").env("GALLIUM_DRIVER", "llvmpipe");
+    cmd.env("MINIGL_QUIET", "1")
+        .env("GALLIUM_DRIVER", "llvmpipe");
     match lib_dir {
         Some(d) => cmd.env("LD_LIBRARY_PATH", d),
         None => cmd.env_remove("LD_LIBRARY_PATH"),
@@ -26,7 +27,11 @@ fn run_scene(out: &Path, lib_dir: Option<&Path>) -> String {
 
 #[test]
 fn pyopengl_renders_the_lit_scene_as_mesa_does() {
-    let deps = std::env::current_exe().unwrap().parent().unwrap().to_path_buf();
+    let deps = std::env::current_exe()
+        .unwrap()
+        .parent()
+        .unwrap()
+        .to_path_buf();
     let dir: PathBuf = std::env::temp_dir().join(format!("minigl-pyopengl-{}", std::process::id()));
     let lib = dir.join("lib");
     std::fs::create_dir_all(&lib).unwrap();
