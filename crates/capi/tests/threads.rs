@@ -35,8 +35,11 @@ fn cases() -> Vec<PathBuf> {
     out
 }
 
-/// Replays one case on a new OSMesa context: (buffer bytes, query lines).
-fn render(path: &Path) -> Option<(Vec<u8>, Vec<String>)> {
+/// A rendered case: the buffer's bytes and the query lines.
+type Rendered = Option<(Vec<u8>, Vec<String>)>;
+
+/// Replays one case on a new OSMesa context.
+fn render(path: &Path) -> Rendered {
     let stream = minigl::glt::parse_file(path).ok()?;
     let (w, h) = (stream.width, stream.height);
     let mut buf = vec![0u8; w as usize * h as usize * 4];
@@ -115,7 +118,7 @@ fn eight_threads_render_the_corpus_as_one_and_leak_nothing() {
         cycle(i);
     }
     let before = rss_kib();
-    let parallel: Vec<Vec<(usize, Option<(Vec<u8>, Vec<String>)>)>> = std::thread::scope(|s| {
+    let parallel: Vec<Vec<(usize, Rendered)>> = std::thread::scope(|s| {
         let handles: Vec<_> = (0..THREADS)
             .map(|t| {
                 let cases = &cases;
