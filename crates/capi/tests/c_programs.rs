@@ -483,3 +483,119 @@ fn c_programs_match_mesa_linked_and_preloaded() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n\n"));
 }
+
+/// `MINIGL_TRACE=out.glt` turns a C program into a call stream: the lecture cube's trace
+/// parses, and replayed on minigl gives the program's own frame byte for byte; a GLUT
+/// program's trace carries its GLUT calls as comments and parses too.
+#[test]
+fn minigl_trace_records_a_replayable_stream() {
+    let work = std::env::temp_dir().join(format!("minigl-c-trace-{}", std::process::id()));
+    std::fs::create_dir_all(&work).unwrap();
+    let program = parse_program(&repo().join("examples/c/osmesa_lecture_cube.c")).unwrap();
+    let bin = work.join("cube");
+    cc(&program, &bin, true).unwrap();
+    let trace = work.join("cube.glt");
+    let mut cmd = Command::new(&bin);
+    cmd.arg(work.join("cube.ppm")).env("MINIGL_TRACE", &trace);
+    let (status, _, err) = run(cmd);
+    assert_eq!(status, Some(0), "{err}");
+    let text = std::fs::read_to_string(&trace).unwrap();
+    assert!(
+        text.starts_with("@size 256 256\n"),
+        "{}",
+        &text[..text.len().min(200)]
+    );
+    assert!(
+        text.contains("glFrustum -1.0 1.0 -1.0 1.0 2.0 7.0"),
+        "{text}"
+    );
+    let stream = minigl::glt::parse(&text, "cube.glt").unwrap();
+    let (ctx, _) = minigl::glt::replay_minigl(&stream).unwrap();
+    let frame = read_image(&work.join("cube.ppm")).unwrap();
+    let replayed = read_image_from(ctx.to_image());
+    assert_eq!(
+        frame, replayed,
+        "the replayed trace draws the program's frame"
+    );
+
+    let program = parse_program(&repo().join("examples/c/glut_idle_animation.c")).unwrap();
+    let bin = work.join("spin");
+    cc(&program, &bin, true).unwrap();
+    let trace = work.join("spin.glt");
+    let mut cmd = Command::new(&bin);
+    cmd.current_dir(&work)
+        .env("MINIGL_TRACE", &trace)
+        .env("MINIGLUT_FRAMES", "2")
+        .env("MINIGLUT_OUTPUT", work.join("spin-%d.png"));
+    let (status, _, err) = run(cmd);
+    assert_eq!(status, Some(0), "{err}");
+    let text = std::fs::read_to_string(&trace).unwrap();
+    assert_eq!(text.matches("# glutSwapBuffers").count(), 2, "{text}");
+    assert!(text.contains("glRotatef 10.0 0.0 0.0 1.0"), "{text}");
+    minigl::glt::parse(&text, "spin.glt").unwrap();
+    std::fs::remove_dir_all(&work).ok();
+}
+
+/// An image with alpha made opaque, as frames are compared.
+fn read_image_from(img: RgbaImage) -> RgbaImage {
+    let mut img = img;
+    for p in img.pixels_mut() {
+        p.0[3] = 255;
+    }
+    img
+}
+
+/// The install layout `install.sh` writes, assembled from this build: `pkg-config
+/// --cflags --libs minigl` gives the flags a C program needs (and no other GL library),
+/// and `libOSMesa.so.8` is the library under OSMesa's name.
+#[test]
+fn pkg_config_file_builds_a_program() {
+    let prefix = std::env::temp_dir().join(format!("minigl-c-prefix-{}", std::process::id()));
+    let (lib, inc) = (prefix.join("lib"), prefix.join("include/GL"));
+    std::fs::create_dir_all(lib.join("pkgconfig")).unwrap();
+    std::fs::create_dir_all(&inc).unwrap();
+    std::fs::copy(lib_dir().join("libminigl_c.so"), lib.join("libminigl_c.so")).unwrap();
+    std::os::unix::fs::symlink("libminigl_c.so", lib.join("libOSMesa.so.8")).unwrap();
+    let capi = Path::new(env!("CARGO_MANIFEST_DIR"));
+    for h in ["gl.h", "glu.h", "glut.h", "osmesa.h"] {
+        std::fs::copy(capi.join("include/GL").join(h), inc.join(h)).unwrap();
+    }
+    let pc = std::fs::read_to_string(capi.join("minigl.pc.in"))
+        .unwrap()
+        .replace("@PREFIX@", &prefix.display().to_string())
+        .replace("@VERSION@", env!("CARGO_PKG_VERSION"));
+    std::fs::write(lib.join("pkgconfig/minigl.pc"), pc).unwrap();
+    let o = Command::new("pkg-config")
+        .args(["--cflags", "--libs", "minigl"])
+        .env("PKG_CONFIG_PATH", lib.join("pkgconfig"))
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let flags = String::from_utf8(o.stdout).unwrap();
+    assert!(
+        flags.contains("-lminigl_c") && !flags.contains("-lGL "),
+        "{flags}"
+    );
+    let bin = prefix.join("triangle");
+    let o = Command::new("cc")
+        .arg(repo().join("examples/c/osmesa_triangle.c"))
+        .arg("-I")
+        .arg(repo().join("examples/c"))
+        .arg("-o")
+        .arg(&bin)
+        .args(flags.split_whitespace())
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let mut cmd = Command::new(&bin);
+    cmd.arg(prefix.join("t.ppm"));
+    let (status, _, err) = run(cmd);
+    assert_eq!(status, Some(0), "{err}");
+    assert!(read_image(&prefix.join("t.ppm")).is_some());
+    let elf = std::fs::read(lib.join("libOSMesa.so.8")).unwrap();
+    assert!(
+        elf.windows(14).any(|w| w == b"libminigl_c.so"),
+        "the library carries its SONAME"
+    );
+    std::fs::remove_dir_all(&prefix).ok();
+}
