@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fuzzes minigl's text formats for a bounded time per target.
 #
-#   fuzz/run.sh [SECONDS] [TARGET...]      (default: 60 seconds; targets glt, scn, des)
+#   fuzz/run.sh [SECONDS] [TARGET...]      (default: 60 seconds; targets glt, scn, des, capi)
 #
 # Builds with debug assertions (-a: integer overflow checks too) and optimizations.
 # Needs cargo-fuzz (`cargo install cargo-fuzz`). cargo-fuzz asks for nightly-only
@@ -18,7 +18,7 @@ cd "$(dirname "$0")"
 secs="${1:-60}"
 shift || true
 targets=("$@")
-[ "${#targets[@]}" -gt 0 ] || targets=(glt scn des)
+[ "${#targets[@]}" -gt 0 ] || targets=(glt scn des capi)
 export RUSTC_BOOTSTRAP=1
 
 seed() {
@@ -33,6 +33,10 @@ seed() {
             ;;
         scn) cp ../examples/scenes/*.scn "$dir/" ;;
         des) cp ../examples/scenes/*.des "$dir/" ;;
+        # The C entry points: the conformance streams' bytes as call sequences.
+        capi) find ../conformance/cases -name '*.glt' -size -8k | head -64 | while read -r f; do
+                  cp "$f" "$dir/$(basename "$f")"
+              done ;;
     esac
 }
 

@@ -4,12 +4,21 @@
 //! state of the GL is undefined" after a failure inside a command, GL 1.5 section 2.5).
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+static CAUGHT: AtomicUsize = AtomicUsize::new(0);
+
+/// How many panics the entry points have caught (for fuzzing: any is a bug found).
+pub fn panics_caught() -> usize {
+    CAUGHT.load(Ordering::Relaxed)
+}
 
 /// Runs `f`; on a panic, reports it as an error of `function` and returns `default`.
 pub fn guard<R>(function: &str, default: R, f: impl FnOnce() -> R) -> R {
     match catch_unwind(AssertUnwindSafe(f)) {
         Ok(r) => r,
         Err(payload) => {
+            CAUGHT.fetch_add(1, Ordering::Relaxed);
             let what = payload
                 .downcast_ref::<&str>()
                 .map(|s| s.to_string())
