@@ -599,3 +599,90 @@ fn pkg_config_file_builds_a_program() {
     );
     std::fs::remove_dir_all(&prefix).ok();
 }
+
+/// The headless GLUT's frame rules: `MINIGLUT_FRAMES` frames then exit 0, virtual time
+/// advancing by 1000/`MINIGLUT_FPS` ms a frame slot (timers fire on it), and exit 0 with
+/// fewer frames when nothing could draw another.
+#[test]
+fn headless_glut_frames_time_and_exit() {
+    let work = std::env::temp_dir().join(format!("minigl-c-glut-{}", std::process::id()));
+    std::fs::create_dir_all(&work).unwrap();
+    let src = work.join("clock.c");
+    std::fs::write(
+        &src,
+        r#"#include <GL/glut.h>
+#include <stdio.h>
+static void display(void) {
+    printf("display at %d ms, window %dx%d\n", glutGet(GLUT_ELAPSED_TIME),
+           glutGet(GLUT_WINDOW_WIDTH), glutGet(GLUT_WINDOW_HEIGHT));
+    glClear(GL_COLOR_BUFFER_BIT);
+    glutSwapBuffers();
+}
+static void timer(int v) { printf("timer %d at %d ms\n", v, glutGet(GLUT_ELAPSED_TIME)); glutPostRedisplay(); }
+static void reshape(int w, int h) { printf("reshape %d %d\n", w, h); glViewport(0, 0, w, h); }
+int main(int argc, char **argv) {
+    glutInit(&argc, argv);
+    glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB);
+    glutInitWindowSize(40, 30);
+    glutCreateWindow("clock");
+    glutDisplayFunc(display);
+    glutReshapeFunc(reshape);
+    glutTimerFunc(50, timer, 1);
+    glutTimerFunc(120, timer, 2);
+    glutMainLoop();
+    return 3;
+}
+"#,
+    )
+    .unwrap();
+    let p = Program {
+        name: "clock".into(),
+        path: src,
+        glut: true,
+        class: Class::Exact,
+        bg: [0, 0, 0, 255],
+        frames: 1,
+        system_glu: false,
+        same_stdout: false,
+        needs: Vec::new(),
+    };
+    let bin = work.join("clock");
+    cc(&p, &bin, true).unwrap();
+    let go = |frames: &str| {
+        for f in std::fs::read_dir(&work).unwrap().flatten() {
+            if f.path().extension().is_some_and(|e| e == "png") {
+                std::fs::remove_file(f.path()).unwrap();
+            }
+        }
+        let mut cmd = Command::new(&bin);
+        cmd.current_dir(&work)
+            .env("MINIGLUT_FRAMES", frames)
+            .env("MINIGLUT_FPS", "50")
+            .env_remove("MINIGLUT_OUTPUT");
+        let (status, out, err) = run(cmd);
+        let pngs = std::fs::read_dir(&work)
+            .unwrap()
+            .flatten()
+            .filter(|f| f.path().extension().is_some_and(|e| e == "png"))
+            .count();
+        (status, out, err, pngs)
+    };
+    // 50 fps: 20 ms a slot; the 50 ms timer fires in the slot at 60 ms, the 120 ms one at 120.
+    let (status, out, err, pngs) = go("10");
+    assert_eq!(status, Some(0), "{err}");
+    assert_eq!(
+        out,
+        "reshape 40 30\ndisplay at 0 ms, window 40x30\ntimer 1 at 60 ms\ndisplay at 80 ms, window 40x30\n\
+         timer 2 at 120 ms\ndisplay at 140 ms, window 40x30\n"
+    );
+    assert_eq!(
+        pngs, 3,
+        "three frames, then nothing could draw another: exit 0"
+    );
+    assert!(work.join("frame-0003.png").exists());
+    let (status, out, _, pngs) = go("2");
+    assert_eq!(status, Some(0));
+    assert_eq!(pngs, 2);
+    assert!(out.ends_with("display at 80 ms, window 40x30\n"), "{out}");
+    std::fs::remove_dir_all(&work).ok();
+}
