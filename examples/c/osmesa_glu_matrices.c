@@ -1,6 +1,8 @@
-/* minigl-test: osmesa EXACT bg=25,25,25 stdout=same */
-/* gluPerspective and gluLookAt (minigl's GLU), checked by the matrices glGetFloatv
- * returns and by a drawn floor grid of quads. */
+/* minigl-test: osmesa EXACT bg=25,25,25 stdout=same glu=system */
+/* gluPerspective and gluLookAt, checked by the matrices glGetFloatv returns and by a
+ * floor grid. Built against Mesa with the system's libGLU, whose functions minigl's
+ * replace when preloaded; linked with minigl first and the system's libGLU after it,
+ * whose GL calls then resolve to minigl's. */
 #include "osmesa_setup.h"
 #include <GL/glu.h>
 
