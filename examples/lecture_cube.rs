@@ -4,9 +4,10 @@
 //!
 //! The functions are generic over [`Gl`], so the same code draws on minigl's
 //! [`Context`](minigl::Context), is recorded by [`Recorder`](minigl::glt::Recorder)
-//! or replays on Mesa. Its calls are exactly `shared/cases/lecture-cube-*.glt`.
+//! or replays on Mesa. Its calls are exactly the streams `examples/lecture-cube-*.glt`
+//! (also the corpus cases `conformance/cases/lecture/cube-*.glt`).
 //!
-//! `cargo run --example lecture_cube -- [smooth|flat] [OUT.png]` renders the cube
+//! `cargo run --release -p minigl --example lecture_cube -- [smooth|flat] [OUT.png]` renders the cube
 //! with minigl, writes the PNG (default `out/lecture-cube-smooth.png`) and prints
 //! the call stream.
 

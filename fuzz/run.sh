@@ -12,7 +12,7 @@
 # conformance case (conformance/cases/**/*.glt, files under 256 KiB) for `glt`, and the
 # example scenes (examples/scenes/*.scn, *.des) for `scn` and `des`. New inputs the
 # fuzzer finds stay in fuzz/corpus/<target>/ (not committed); crashes land in
-# fuzz/artifacts/<target>/ and become regression tests in tests/fuzz_regressions.rs.
+# fuzz/artifacts/<target>/ and become regression tests in conformance/tests/fuzz_regressions.rs.
 set -euo pipefail
 cd "$(dirname "$0")"
 secs="${1:-60}"

@@ -1,4 +1,4 @@
-//! Streams on minigl's own Context: the shared cases render, GL errors are
+//! Streams on minigl's own Context: the lecture's cube streams render, GL errors are
 //! GL's, unmodelled GL stops the replay at its line, and a recorded program
 //! replays to the identical image and query text.
 
@@ -14,9 +14,13 @@ fn run(text: &str) -> Result<(Context, Vec<String>), ReplayError> {
 }
 
 #[test]
-fn shared_cases_render() {
+fn lecture_cube_streams_render() {
     for name in ["lecture-cube-flat", "lecture-cube-smooth"] {
-        let s = parse_file(format!("/work/shared/cases/{name}.glt")).unwrap();
+        let s = parse_file(format!(
+            "{}/examples/{name}.glt",
+            env!("CARGO_MANIFEST_DIR")
+        ))
+        .unwrap();
         let (ctx, lines) = replay_minigl(&s).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert!(lines.is_empty());
         assert_eq!((ctx.width(), ctx.height()), (256, 256));

@@ -1,10 +1,10 @@
-//! Parsing `.glt` text: the shared cases, the syntax variants, numbers, enums,
+//! Parsing `.glt` text: the lecture's cube streams, the syntax variants, numbers, enums,
 //! arrays, directives, and every error kind with its exact line and column.
 
 use minigl::gl::*;
 use minigl::glt::{parse, parse_file, Arg, Call, ParseError, ParseErrorKind as K, Stream};
 
-const CASES: &str = "/work/shared/cases";
+const CASES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/examples");
 
 fn ok(text: &str) -> Stream {
     match parse(text, "t.glt") {
@@ -46,7 +46,7 @@ fn floats(a: &Arg) -> Vec<f64> {
 }
 
 #[test]
-fn shared_cases_parse() {
+fn lecture_cube_streams_parse() {
     for (name, shade) in [
         ("lecture-cube-flat", GL_FLAT),
         ("lecture-cube-smooth", GL_SMOOTH),

@@ -185,9 +185,9 @@ fn floats_are_exact_and_short() {
 }
 
 #[test]
-fn shared_cases_rewrite_to_the_same_calls() {
+fn lecture_cube_streams_rewrite_to_the_same_calls() {
     for name in ["lecture-cube-flat", "lecture-cube-smooth"] {
-        let path = format!("/work/shared/cases/{name}.glt");
+        let path = format!("{}/examples/{name}.glt", env!("CARGO_MANIFEST_DIR"));
         let s = minigl::glt::parse_file(&path).unwrap();
         let text = write(&s);
         let back = parse(&text, "w").unwrap();

@@ -1,5 +1,6 @@
 //! The lecture's OpenGL sample (`examples/lecture_cube.rs`) makes exactly the
-//! calls of `shared/cases/lecture-cube-*.glt` and draws the same image.
+//! calls of the lecture's streams `examples/lecture-cube-*.glt` and draws the same
+//! image.
 
 #[path = "../examples/lecture_cube.rs"]
 mod lecture_cube;
@@ -10,17 +11,9 @@ use minigl::Context;
 use std::path::PathBuf;
 
 fn case(name: &str) -> PathBuf {
-    // The shared cases live beside the work tree (CI copies shared/ next to the clone).
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let candidates = [
-        root.join("../shared/cases").join(name),
-        PathBuf::from("/work/shared/cases").join(name),
-    ];
-    candidates
-        .iter()
-        .find(|p| p.exists())
-        .cloned()
-        .unwrap_or_else(|| panic!("shared case {name} not found beside {}", root.display()))
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("examples")
+        .join(name)
 }
 
 /// A call's arguments at the precision the C function receives them: GLfloat
@@ -69,7 +62,7 @@ fn check(variant: &str, shade_model: GLenum) {
     }
     assert_eq!(want.len(), got.len(), "number of calls");
 
-    // The same image as replaying the shared stream.
+    // The same image as replaying the stream.
     let mut replayed = Context::new(expected.width, expected.height).unwrap();
     let queries = glt::replay(&expected, &mut replayed);
     assert!(queries.is_empty());
@@ -87,12 +80,12 @@ fn check(variant: &str, shade_model: GLenum) {
 }
 
 #[test]
-fn lecture_cube_smooth_matches_shared_stream() {
+fn lecture_cube_smooth_matches_its_stream() {
     check("smooth", GL_SMOOTH);
 }
 
 #[test]
-fn lecture_cube_flat_matches_shared_stream() {
+fn lecture_cube_flat_matches_its_stream() {
     check("flat", GL_FLAT);
 }
 

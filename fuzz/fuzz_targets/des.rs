@@ -1,8 +1,4 @@
-//! Fuzz target `des`: see `fuzz/src/entry.rs`.
+//! Fuzz target `des`: see `minigl_conformance::fuzz` (`conformance/src/fuzz.rs`).
 #![no_main]
 
-#[path = "../src/entry.rs"]
-#[allow(dead_code)]
-mod entry;
-
-libfuzzer_sys::fuzz_target!(|data: &[u8]| entry::des(data));
+libfuzzer_sys::fuzz_target!(|data: &[u8]| minigl_conformance::fuzz::des(data));

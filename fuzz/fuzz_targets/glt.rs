@@ -1,8 +1,4 @@
-//! Fuzz target `glt`: see `fuzz/src/entry.rs`.
+//! Fuzz target `glt`: see `minigl_conformance::fuzz` (`conformance/src/fuzz.rs`).
 #![no_main]
 
-#[path = "../src/entry.rs"]
-#[allow(dead_code)]
-mod entry;
-
-libfuzzer_sys::fuzz_target!(|data: &[u8]| entry::glt(data));
+libfuzzer_sys::fuzz_target!(|data: &[u8]| minigl_conformance::fuzz::glt(data));

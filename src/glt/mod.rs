@@ -1,4 +1,4 @@
-//! `.glt` call streams: parse, write, replay and record (see `shared/spec/callstream.md`).
+//! `.glt` call streams: parse, write, replay and record (the format: `docs/glt.md`).
 
 mod call;
 mod error;

@@ -26,6 +26,7 @@
 //! `glFrustum` and which near plane clips points behind the eye.
 
 mod error;
+pub mod examples;
 pub mod geom;
 mod parse;
 mod render;

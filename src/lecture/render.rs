@@ -245,7 +245,7 @@ impl fmt::Display for RenderError {
                  which GL renders in",
                 f32::MAX
             ),
-            RenderError::Context(message) => write!(f, "minigl: {message}"),
+            RenderError::Context(message) => write!(f, "{message}"),
         }
     }
 }

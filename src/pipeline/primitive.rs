@@ -2,8 +2,8 @@
 //! points, lines and triangles, with the provoking vertex of Table 2.12 and polygon
 //! edge flags for `GL_LINE`/`GL_POINT` polygon modes.
 //!
-//! Where GL leaves a choice, Mesa llvmpipe's is followed (measured, see
-//! `shared/spec/mesa-notes.md`): `GL_POLYGON` is a fan from v0 with v0 provoking
+//! Where GL leaves a choice, Mesa llvmpipe's is followed (measured; the README's table
+//! of Mesa's choices): `GL_POLYGON` is a fan from v0 with v0 provoking
 //! (Table 2.12 lets the polygon's provoking vertex be any vertex). Section 2.6.1 leaves
 //! the split of a quad to the implementation: llvmpipe draws a quad along its p0–p2
 //! diagonal when the primitive goes straight to its rasterizer, and along p1–p3 when

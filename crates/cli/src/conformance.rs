@@ -1,467 +1,281 @@
-//! The conformance harness: every case of the corpus through minigl and through Mesa
-//! (live, either backend and driver, or the stored goldens), compared under the case's
-//! class, with the query lines compared line by line.
-//!
-//! Goldens live beside the cases: `conformance/golden/<case>.png` (the Mesa llvmpipe
-//! image, top row first) and `conformance/golden/<case>.txt` (its query lines).
+//! `minigl conformance` and `minigl gen-corpus`.
 
-use crate::case::Case;
-use crate::compare::{compare, Comparison};
-use image::RgbaImage;
-use minigl::gl::GL_COLOR_BUFFER_BIT;
-use minigl::glt::{self, Arg, Stream};
-use minigl_mesa::{Backend, Driver, MesaContext, MesaError, MesaOptions};
+use crate::output::check_writable_dir;
+use clap::ValueEnum;
+use minigl_conformance::case::Cases;
+use minigl_conformance::run::{self, CaseResult, Goldens, Reference};
+use minigl_conformance::{corpus, outln, report};
+use minigl_mesa::{Backend, Driver};
+use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::Mutex;
+use std::process::ExitCode;
 
-/// An image and the query lines a stream produced.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Rendered {
-    /// The colour buffer at the end of the stream, top row first.
-    pub image: RgbaImage,
-    /// One line per query call, as [`glt::format_query`] writes it.
-    pub queries: Vec<String>,
+/// The Mesa driver to compare with.
+#[derive(Clone, Copy, ValueEnum)]
+pub enum DriverArg {
+    /// llvmpipe, the reference.
+    Llvmpipe,
+    /// softpipe, the second opinion.
+    Softpipe,
 }
 
-/// An RGBA8 buffer in glReadPixels order (bottom row first) as a top-row-first image.
-pub fn image_from_bottom_up(width: u32, height: u32, rgba: &[u8]) -> RgbaImage {
-    let row = width as usize * 4;
-    let mut top_down = Vec::with_capacity(row * height as usize);
-    for y in (0..height as usize).rev() {
-        match rgba.get(y * row..(y + 1) * row) {
-            Some(r) => top_down.extend_from_slice(r),
-            None => top_down.extend(std::iter::repeat_n(0, row)),
-        }
-    }
-    RgbaImage::from_raw(width, height, top_down).unwrap_or_else(|| RgbaImage::new(width, height))
-}
-
-/// Parses a case's stream; errors name `file:line:col`.
-pub fn parse_case(case: &Case) -> Result<Stream, String> {
-    glt::parse(&case.text, &case.path.display().to_string()).map_err(|e| e.to_string())
-}
-
-/// Replays `stream` on a new minigl context.
-pub fn render_minigl(stream: &Stream) -> Result<Rendered, String> {
-    let (ctx, queries) = glt::replay_minigl(stream).map_err(|e| format!("minigl: {e}"))?;
-    Ok(Rendered {
-        image: ctx.to_image(),
-        queries,
-    })
-}
-
-/// Replays `stream` on a new Mesa context of the given backend and driver.
-pub fn render_mesa(
-    stream: &Stream,
-    backend: Backend,
-    driver: Driver,
-) -> Result<Rendered, MesaError> {
-    let mut ctx = MesaContext::new(MesaOptions::new(
-        backend,
-        driver,
-        stream.width,
-        stream.height,
-    ))?;
-    let queries = glt::replay(stream, &mut ctx);
-    let rgba = ctx.read_color();
-    ctx.status()?;
-    Ok(Rendered {
-        image: image_from_bottom_up(stream.width, stream.height, &rgba),
-        queries,
-    })
-}
-
-/// The stream's background, deciding coverage: the clear colour in effect at its first
-/// `glClear` of the colour buffer, as 8-bit values; transparent black when it never
-/// clears (the framebuffer's initial contents).
-pub fn background(stream: &Stream) -> [u8; 4] {
-    let mut clear = [0.0f64; 4];
-    for call in &stream.calls {
-        match call.func.name {
-            "glClearColor" => {
-                for (c, a) in clear.iter_mut().zip(&call.args) {
-                    *c = match a {
-                        Arg::Float(v) => *v,
-                        Arg::Int(v) => *v as f64,
-                        _ => 0.0,
-                    };
-                }
-            }
-            "glClear" => {
-                if let Some(Arg::Int(mask)) = call.args.first() {
-                    if *mask as u32 & GL_COLOR_BUFFER_BIT != 0 {
-                        return clear.map(|c| (c.clamp(0.0, 1.0) as f32 * 255.0).round() as u8);
-                    }
-                }
-            }
-            _ => {}
-        }
-    }
-    [0; 4]
-}
-
-/// A query line that differs (or is missing on one side).
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct QueryDiff {
-    /// Index of the line among the query lines.
-    pub index: usize,
-    /// minigl's line.
-    pub ours: Option<String>,
-    /// The reference's line.
-    pub reference: Option<String>,
-}
-
-/// Compares query lines one by one.
-pub fn compare_queries(ours: &[String], reference: &[String]) -> Vec<QueryDiff> {
-    (0..ours.len().max(reference.len()))
-        .filter_map(|i| {
-            let (a, b) = (ours.get(i), reference.get(i));
-            (a != b).then(|| QueryDiff {
-                index: i,
-                ours: a.cloned(),
-                reference: b.cloned(),
-            })
-        })
-        .collect()
-}
-
-/// What minigl is compared with.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum Reference {
-    /// The stored goldens in this folder.
-    Golden(PathBuf),
-    /// Mesa, live.
-    Mesa {
-        /// EGL or OSMesa.
-        backend: Backend,
-        /// llvmpipe or softpipe.
-        driver: Driver,
-    },
-}
-
-impl Reference {
-    /// A short description: `goldens`, `Mesa llvmpipe (EGL)`.
-    pub fn describe(&self) -> String {
+impl DriverArg {
+    /// The Mesa crate's driver.
+    pub fn driver(self) -> Driver {
         match self {
-            Reference::Golden(_) => "the stored goldens (Mesa llvmpipe)".to_string(),
-            Reference::Mesa { backend, driver } => {
-                format!("Mesa {} ({})", driver.name(), backend_name(*backend))
-            }
+            DriverArg::Llvmpipe => Driver::Llvmpipe,
+            DriverArg::Softpipe => Driver::Softpipe,
         }
     }
 }
 
-/// `EGL` or `OSMesa`.
-pub fn backend_name(b: Backend) -> &'static str {
-    match b {
-        Backend::Egl => "EGL",
-        Backend::OsMesa => "OSMesa",
-    }
+/// How to reach Mesa.
+#[derive(Clone, Copy, ValueEnum)]
+pub enum BackendArg {
+    /// EGL surfaceless.
+    Egl,
+    /// OSMesa (libosmesa6).
+    Osmesa,
 }
 
-/// The golden files of the case `name`: (`.png`, `.txt`).
-pub fn golden_paths(golden_dir: &Path, name: &str) -> (PathBuf, PathBuf) {
-    let base = golden_dir.join(name);
-    (base.with_extension("png"), base.with_extension("txt"))
-}
-
-/// Reads the golden image and query lines of `name`.
-pub fn read_golden(golden_dir: &Path, name: &str) -> Result<Rendered, String> {
-    let (png, txt) = golden_paths(golden_dir, name);
-    let image = image::open(&png)
-        .map_err(|e| {
-            format!(
-                "{}: {e} (run `minigl conformance --update-golden`)",
-                png.display()
-            )
-        })?
-        .to_rgba8();
-    let text = std::fs::read_to_string(&txt).map_err(|e| {
-        format!(
-            "{}: {e} (run `minigl conformance --update-golden`)",
-            txt.display()
-        )
-    })?;
-    Ok(Rendered {
-        image,
-        queries: text.lines().map(str::to_string).collect(),
-    })
-}
-
-/// Writes the golden image and query lines of `name`.
-pub fn write_golden(golden_dir: &Path, name: &str, r: &Rendered) -> Result<(), String> {
-    let (png, txt) = golden_paths(golden_dir, name);
-    if let Some(dir) = png.parent() {
-        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    }
-    r.image
-        .save(&png)
-        .map_err(|e| format!("{}: {e}", png.display()))?;
-    let mut text = r.queries.join("\n");
-    if !text.is_empty() {
-        text.push('\n');
-    }
-    std::fs::write(&txt, text).map_err(|e| format!("{}: {e}", txt.display()))
-}
-
-/// Golden files below `golden_dir` that belong to no case.
-pub fn stale_goldens(golden_dir: &Path, cases: &[Case]) -> Vec<PathBuf> {
-    let mut files = crate::case::files_below(golden_dir, &["png", "txt"]).unwrap_or_default();
-    let wanted: std::collections::HashSet<PathBuf> = cases
-        .iter()
-        .flat_map(|c| {
-            let (a, b) = golden_paths(golden_dir, &c.name);
-            [a, b]
-        })
-        .collect();
-    files.retain(|f| !wanted.contains(f));
-    files
-}
-
-/// The result of one case.
-#[derive(Clone, Debug)]
-pub struct CaseResult {
-    /// The case.
-    pub case: Case,
-    /// The stream's background colour (coverage is "differs from it").
-    pub background: [u8; 4],
-    /// minigl's image and queries, when it ran.
-    pub ours: Option<Rendered>,
-    /// The reference's image and queries, when they were had.
-    pub reference: Option<Rendered>,
-    /// The image comparison, when both images exist.
-    pub comparison: Option<Comparison>,
-    /// Query lines that differ.
-    pub query_diffs: Vec<QueryDiff>,
-    /// What stopped the case (a parse error, an unmodelled call, Mesa failing, a missing golden).
-    pub error: Option<String>,
-}
-
-impl CaseResult {
-    /// True when the images agree under the class and the query lines are identical.
-    pub fn passed(&self) -> bool {
-        self.error.is_none()
-            && self.query_diffs.is_empty()
-            && self.comparison.as_ref().is_some_and(Comparison::passed)
-    }
-
-    /// One line: why the case failed (empty when it passed).
-    pub fn failure_summary(&self) -> String {
-        let mut parts = Vec::new();
-        if let Some(e) = &self.error {
-            parts.push(e.clone());
-        }
-        if let Some(c) = &self.comparison {
-            parts.extend(c.failures.iter().cloned());
-        }
-        if !self.query_diffs.is_empty() {
-            parts.push(format!("{} query lines differ", self.query_diffs.len()));
-        }
-        parts.join("; ")
-    }
-}
-
-/// Gets the reference rendering of a parsed case.
-pub fn reference_for(
-    reference: &Reference,
-    case: &Case,
-    stream: &Stream,
-) -> Result<Rendered, String> {
-    match reference {
-        Reference::Golden(dir) => read_golden(dir, &case.name),
-        Reference::Mesa { backend, driver } => {
-            render_mesa(stream, *backend, *driver).map_err(|e| format!("Mesa: {e}"))
+impl BackendArg {
+    /// The Mesa crate's backend.
+    pub fn backend(self) -> Backend {
+        match self {
+            BackendArg::Egl => Backend::Egl,
+            BackendArg::Osmesa => Backend::OsMesa,
         }
     }
 }
 
-/// Runs one case against `reference`.
-pub fn run_case(case: &Case, reference: &Reference) -> CaseResult {
-    let mut r = CaseResult {
-        case: case.clone(),
-        background: [0; 4],
-        ours: None,
-        reference: None,
-        comparison: None,
-        query_diffs: Vec::new(),
-        error: None,
-    };
-    let stream = match parse_case(case) {
-        Ok(s) => s,
-        Err(e) => {
-            r.error = Some(e);
-            return r;
+/// Options of `minigl conformance`.
+#[derive(clap::Args)]
+pub struct ConformanceArgs {
+    /// Write an HTML report (index.html and images) into this folder (checked before the run).
+    #[arg(long, value_name = "DIR")]
+    report: Option<PathBuf>,
+    /// The Mesa driver to compare with.
+    #[arg(long, value_enum, default_value = "llvmpipe")]
+    driver: DriverArg,
+    /// How to reach Mesa.
+    #[arg(long, value_enum, default_value = "egl")]
+    backend: BackendArg,
+    /// Re-render the goldens (Mesa llvmpipe) into the goldens folder before comparing
+    /// (--golden DIR, or conformance/golden inside a minigl checkout).
+    #[arg(long)]
+    update_golden: bool,
+    /// Compare with the stored goldens even when Mesa is available.
+    #[arg(long)]
+    golden_only: bool,
+    /// Only the cases whose name contains this text.
+    #[arg(long, value_name = "TEXT")]
+    filter: Option<String>,
+    /// Read the cases from this folder instead of the corpus built into minigl.
+    #[arg(long, value_name = "DIR")]
+    cases: Option<PathBuf>,
+    /// Read (and with --update-golden write) the goldens in this folder instead of the built-in ones.
+    #[arg(long, value_name = "DIR")]
+    golden: Option<PathBuf>,
+    /// Worker threads (default: the number of cores).
+    #[arg(long, short, value_parser = clap::value_parser!(u32).range(1..))]
+    jobs: Option<u32>,
+}
+
+/// Options of `minigl gen-corpus`.
+#[derive(clap::Args)]
+pub struct GenCorpusArgs {
+    /// The cases folder to write into (default: conformance/cases inside a minigl checkout).
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// The seed of the random cases.
+    #[arg(long, default_value_t = corpus::DEFAULT_SEED)]
+    seed: u64,
+    /// Write nothing; report files that differ from the generator and fail if any do.
+    #[arg(long)]
+    check: bool,
+}
+
+/// `dir`, or the checkout's `default` folder when minigl runs inside a checkout.
+fn folder_or_checkout(
+    dir: &Option<PathBuf>,
+    default: &str,
+    option: &str,
+) -> Result<PathBuf, String> {
+    match dir {
+        Some(d) => Ok(d.clone()),
+        None if crate::in_checkout() => Ok(PathBuf::from(default)),
+        None => Err(format!(
+            "not in a minigl checkout: say which folder with {option} DIR"
+        )),
+    }
+}
+
+/// `minigl gen-corpus`.
+pub fn run_gen_corpus(a: &GenCorpusArgs) -> Result<ExitCode, String> {
+    let out = folder_or_checkout(&a.out, "conformance/cases", "--out")?;
+    if a.check {
+        let problems = corpus::check_corpus(&out, a.seed);
+        for p in &problems {
+            outln!("{p}");
         }
-    };
-    r.background = background(&stream);
-    let mut errors = Vec::new();
-    match render_minigl(&stream) {
-        Ok(x) => r.ours = Some(x),
-        Err(e) => errors.push(e),
-    }
-    match reference_for(reference, case, &stream) {
-        Ok(x) => r.reference = Some(x),
-        Err(e) => errors.push(e),
-    }
-    if let (Some(a), Some(b)) = (&r.ours, &r.reference) {
-        r.comparison = Some(compare(case.class, &a.image, &b.image, r.background));
-        r.query_diffs = compare_queries(&a.queries, &b.queries);
-    }
-    if !errors.is_empty() {
-        r.error = Some(errors.join("; "));
-    }
-    r
-}
-
-/// Runs `f` over `items` on `jobs` threads (each thread keeps to itself, as Mesa contexts
-/// must), calling `done` after each item; results come back in the order of `items`.
-pub fn par_map<T: Sync, R: Send>(
-    items: &[T],
-    jobs: usize,
-    f: impl Fn(&T) -> R + Sync,
-    done: impl Fn(&R) + Sync,
-) -> Vec<R> {
-    let next = AtomicUsize::new(0);
-    let slots: Mutex<Vec<Option<R>>> = Mutex::new((0..items.len()).map(|_| None).collect());
-    std::thread::scope(|s| {
-        for _ in 0..jobs.max(1).min(items.len().max(1)) {
-            s.spawn(|| loop {
-                let i = next.fetch_add(1, Ordering::Relaxed);
-                let Some(item) = items.get(i) else {
-                    break;
-                };
-                let r = f(item);
-                done(&r);
-                if let Ok(mut slots) = slots.lock() {
-                    slots[i] = Some(r);
-                }
-            });
+        if problems.is_empty() {
+            outln!("{}: the generated corpus is current", out.display());
+            return Ok(ExitCode::SUCCESS);
         }
-    });
-    slots
-        .into_inner()
-        .unwrap_or_default()
-        .into_iter()
-        .flatten()
-        .collect()
-}
-
-/// The number of worker threads to use: the machine's parallelism.
-pub fn default_jobs() -> usize {
-    std::thread::available_parallelism().map_or(1, |n| n.get())
-}
-
-/// Runs every case against `reference` on `jobs` threads; `done` sees each result as it
-/// finishes.
-pub fn run_all(
-    cases: &[Case],
-    reference: &Reference,
-    jobs: usize,
-    done: impl Fn(&CaseResult) + Sync,
-) -> Vec<CaseResult> {
-    par_map(cases, jobs, |c| run_case(c, reference), done)
-}
-
-/// Renders every case on Mesa llvmpipe with `backend` and writes the goldens; removes
-/// golden files of cases that no longer exist. Returns the number of cases written.
-pub fn update_goldens(
-    cases: &[Case],
-    golden_dir: &Path,
-    backend: Backend,
-    jobs: usize,
-    done: impl Fn(&str) + Sync,
-) -> Result<usize, String> {
-    let results = par_map(
-        cases,
-        jobs,
-        |case| -> Result<(), String> {
-            let stream = parse_case(case)?;
-            let r = render_mesa(&stream, backend, Driver::Llvmpipe)
-                .map_err(|e| format!("{}: Mesa: {e}", case.name))?;
-            write_golden(golden_dir, &case.name, &r)
-        },
-        |r| {
-            if let Err(e) = r {
-                done(e);
-            }
-        },
+        return Ok(ExitCode::FAILURE);
+    }
+    std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+    check_writable_dir(&out)?;
+    let (n, written, removed) = corpus::write_corpus(&out, a.seed)?;
+    outln!(
+        "{}: {n} generated cases ({written} written, {removed} removed)",
+        out.display()
     );
-    let errors: Vec<String> = results.into_iter().filter_map(Result::err).collect();
-    if !errors.is_empty() {
-        return Err(errors.join("\n"));
-    }
-    for stale in stale_goldens(golden_dir, cases) {
-        std::fs::remove_file(&stale).map_err(|e| format!("{}: {e}", stale.display()))?;
-    }
-    Ok(cases.len())
+    Ok(ExitCode::SUCCESS)
 }
 
-/// Checks that a Mesa context of this backend and driver can be created.
-pub fn probe_mesa(backend: Backend, driver: Driver) -> Result<(), String> {
-    MesaContext::new(MesaOptions::new(backend, driver, 1, 1))
-        .map(drop)
-        .map_err(|e| e.to_string())
+fn status_line(r: &CaseResult) -> String {
+    let verdict = if r.passed() { "PASS" } else { "FAIL" };
+    let metrics = r
+        .comparison
+        .as_ref()
+        .map(|c| c.metrics.to_string())
+        .unwrap_or_default();
+    let mut line = format!(
+        "{verdict}  {:<6} {}  {metrics}",
+        r.case.class.name(),
+        r.case.name
+    );
+    if !r.passed() {
+        line.push_str("  -- ");
+        line.push_str(&r.failure_summary());
+    }
+    line
 }
 
-/// Cases whose live reference (Mesa llvmpipe) differs from the stored golden, or has none.
-pub fn stale_against_goldens(results: &[CaseResult], golden_dir: &Path) -> Vec<String> {
-    results
-        .iter()
-        .filter(|r| match &r.reference {
-            Some(live) => read_golden(golden_dir, &r.case.name).map_or(true, |g| &g != live),
-            None => false,
-        })
-        .map(|r| r.case.name.clone())
-        .collect()
+/// The first `n` names joined, with a count of the rest.
+fn abbreviate(names: &[String], n: usize) -> String {
+    let mut s = names.iter().take(n).cloned().collect::<Vec<_>>().join(", ");
+    if names.len() > n {
+        s.push_str(&format!(" and {} more", names.len() - n));
+    }
+    s
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
+/// Creates the report folder and proves it writable, before any case runs.
+fn prepare_report_dir(dir: &Path) -> Result<(), String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("--report {}: {e}", dir.display()))?;
+    check_writable_dir(dir).map_err(|e| format!("--report {e}"))
+}
 
-    #[test]
-    fn bottom_up_buffers_flip() {
-        // 1×2: bottom pixel red, top pixel blue.
-        let img = image_from_bottom_up(1, 2, &[255, 0, 0, 255, 0, 0, 255, 255]);
-        assert_eq!(img.get_pixel(0, 0).0, [0, 0, 255, 255]);
-        assert_eq!(img.get_pixel(0, 1).0, [255, 0, 0, 255]);
+/// `minigl conformance`.
+pub fn run_conformance(a: &ConformanceArgs) -> Result<ExitCode, String> {
+    if let Some(dir) = &a.report {
+        prepare_report_dir(dir)?;
     }
-
-    #[test]
-    fn background_is_the_first_colour_clear() {
-        let s = glt::parse(
-            "glClearColor 0.2 0.4 2 -1\nglClear GL_DEPTH_BUFFER_BIT\nglClear GL_COLOR_BUFFER_BIT\nglClearColor 1 1 1 1\nglClear GL_COLOR_BUFFER_BIT\n",
-            "t.glt",
-        )
-        .unwrap();
-        assert_eq!(background(&s), [51, 102, 255, 0]);
-        let s = glt::parse("glFlush\n", "t.glt").unwrap();
-        assert_eq!(background(&s), [0, 0, 0, 0]);
+    let source = match &a.cases {
+        Some(d) => Cases::Dir(d.clone()),
+        None => Cases::BuiltIn,
+    };
+    let mut cases = source.load()?;
+    let total = cases.len();
+    if let Some(f) = &a.filter {
+        cases.retain(|c| c.name.contains(f.as_str()));
+        if cases.is_empty() {
+            return Err(format!(
+                "no case matched --filter `{f}` (of {total} cases in {})",
+                source.describe()
+            ));
+        }
     }
-
-    #[test]
-    fn query_lines_compare_one_by_one() {
-        let a = vec![
-            "1: glGetError -> GL_NO_ERROR".to_string(),
-            "2: x".to_string(),
-        ];
-        let b = vec![
-            "1: glGetError -> GL_NO_ERROR".to_string(),
-            "2: y".to_string(),
-            "3: z".to_string(),
-        ];
-        let d = compare_queries(&a, &b);
-        assert_eq!(d.len(), 2);
-        assert_eq!(d[0].index, 1);
-        assert_eq!(d[1].ours, None);
-        assert!(compare_queries(&a, &a).is_empty());
+    if cases.is_empty() {
+        return Err(format!("no cases in {}", source.describe()));
     }
-
-    #[test]
-    fn par_map_keeps_order() {
-        let items: Vec<u32> = (0..50).collect();
-        let out = par_map(&items, 3, |x| x * 2, |_| {});
-        assert_eq!(out, items.iter().map(|x| x * 2).collect::<Vec<_>>());
+    let jobs = a.jobs.map_or_else(run::default_jobs, |j| j as usize);
+    let backend = a.backend.backend();
+    let driver = a.driver.driver();
+    let goldens = if a.update_golden {
+        if a.filter.is_some() {
+            return Err("--update-golden rewrites every golden; drop --filter".into());
+        }
+        let dir = folder_or_checkout(&a.golden, "conformance/golden", "--golden")?;
+        std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        check_writable_dir(&dir)?;
+        let n = run::update_goldens(&cases, &dir, backend, jobs, |e| eprintln!("{e}"))?;
+        outln!(
+            "{}: {n} goldens written (Mesa llvmpipe, {})",
+            dir.display(),
+            run::backend_name(backend)
+        );
+        Goldens::Dir(dir)
+    } else {
+        match &a.golden {
+            Some(d) => Goldens::Dir(d.clone()),
+            None => Goldens::BuiltIn,
+        }
+    };
+    let reference = if a.golden_only {
+        Reference::Golden(goldens.clone())
+    } else {
+        match run::probe_mesa(backend, driver) {
+            Ok(()) => Reference::Mesa { backend, driver },
+            Err(e) => {
+                eprintln!("minigl: Mesa is not available ({e}); comparing with the stored goldens");
+                Reference::Golden(goldens.clone())
+            }
+        }
+    };
+    outln!(
+        "{} cases from {}: minigl against {}",
+        cases.len(),
+        source.describe(),
+        reference.describe()
+    );
+    let bar = std::io::stderr().is_terminal().then(|| {
+        let b = indicatif::ProgressBar::new(cases.len() as u64);
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} {msg}")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        b
+    });
+    let results = run::run_all(&cases, &reference, jobs, |r| match &bar {
+        Some(b) => {
+            b.set_message(r.case.name.clone());
+            b.inc(1);
+        }
+        None => outln!("{}", status_line(r)),
+    });
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+        for r in results.iter().filter(|r| !r.passed()) {
+            outln!("{}", status_line(r));
+        }
     }
+    if let Reference::Mesa {
+        driver: Driver::Llvmpipe,
+        ..
+    } = reference
+    {
+        let stale = run::stale_against_goldens(&results, &goldens);
+        if !stale.is_empty() {
+            outln!(
+                "warning: {} goldens in {} differ from live Mesa llvmpipe (run `minigl conformance --update-golden`): {}",
+                stale.len(),
+                goldens.describe(),
+                abbreviate(&stale, 8)
+            );
+        }
+    }
+    if let Some(dir) = &a.report {
+        let index = report::write_report(dir, &results, &reference.describe())?;
+        outln!("report: {}", index.display());
+    }
+    let failed = results.iter().filter(|r| !r.passed()).count();
+    outln!("{} passed, {failed} failed", results.len() - failed);
+    Ok(if failed == 0 {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    })
 }

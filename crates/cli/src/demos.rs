@@ -1,41 +1,23 @@
-//! The default job (`minigl` with no arguments): the lecture's demos rendered into
-//! `out/`, each compared with Mesa when Mesa is available; and `minigl render`.
+//! `minigl demos` (the default job inside a checkout): the lecture's demos rendered into
+//! a folder, each compared with Mesa when Mesa is available.
 
-use crate::compare::{compare, Class};
-use crate::conformance::{self, background, render_mesa, Rendered};
+use crate::output::{check_writable_dir, ImageOutput};
 use image::RgbaImage;
 use minigl::gl::{enum_name, GL_NO_ERROR};
 use minigl::glt::{self, Recorder, Stream};
-use minigl::lecture::{self, LightAt, Lighting, Mode, RenderOptions, Scene};
+use minigl::lecture::{self, Lighting, Mode, RenderOptions, Scene};
 use minigl::{Context, Gl};
+use minigl_conformance::compare::{compare, Class};
+use minigl_conformance::outln;
+use minigl_conformance::run::{self, background, render_mesa, Rendered};
 use minigl_mesa::{Backend, Driver};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 /// The lecture's cube, flat, as a call stream (a conformance case).
-pub const CUBE_FLAT: &str = include_str!("../../../conformance/cases/lecture/cube-flat.glt");
+const CUBE_FLAT: &str = "lecture/cube-flat";
 /// The lecture's cube, smooth.
-pub const CUBE_SMOOTH: &str = include_str!("../../../conformance/cases/lecture/cube-smooth.glt");
-
-/// The lecture's example scene and object files, embedded so the demos run anywhere.
-const SCENE_FILES: &[(&str, &str)] = &[
-    (
-        "pyramid.scn",
-        include_str!("../../../examples/scenes/pyramid.scn"),
-    ),
-    (
-        "pyramid.des",
-        include_str!("../../../examples/scenes/pyramid.des"),
-    ),
-    (
-        "sphere.scn",
-        include_str!("../../../examples/scenes/sphere.scn"),
-    ),
-    (
-        "sphere.des",
-        include_str!("../../../examples/scenes/sphere.des"),
-    ),
-];
+const CUBE_SMOOTH: &str = "lecture/cube-smooth";
 
 /// Options of the default job.
 #[derive(clap::Args, Clone, Debug)]
@@ -57,46 +39,6 @@ impl Default for DemoArgs {
     }
 }
 
-/// Options of `minigl render`.
-#[derive(clap::Args, Clone, Debug)]
-pub struct RenderArgs {
-    /// A `.glt` call stream or a lecture `.scn` scene.
-    pub input: PathBuf,
-    /// The PNG to write.
-    #[arg(short, long, value_name = "OUT.png")]
-    pub output: PathBuf,
-    /// Render on Mesa llvmpipe instead of minigl.
-    #[arg(long)]
-    pub mesa: bool,
-    /// Scene display mode: wire, wire-cull, flat, gouraud, phong (`.scn` only).
-    #[arg(long)]
-    pub mode: Option<Mode>,
-    /// Scene illumination equation: gl or lecture (`.scn` only).
-    #[arg(long)]
-    pub lighting: Option<Lighting>,
-    /// Scene lights at infinity or local (`.scn` only).
-    #[arg(long)]
-    pub light: Option<LightAt>,
-    /// Scene window size, WxH (`.scn` only; default 512x512).
-    #[arg(long, value_parser = parse_size)]
-    pub size: Option<(u32, u32)>,
-    /// Also write the GL calls the scene made as a `.glt` stream (`.scn` only).
-    #[arg(long, value_name = "FILE.glt")]
-    pub emit_glt: Option<PathBuf>,
-}
-
-fn parse_size(s: &str) -> Result<(u32, u32), String> {
-    let (w, h) = s
-        .split_once(['x', 'X'])
-        .ok_or_else(|| format!("size `{s}`: expected WxH, e.g. 512x512"))?;
-    let n = |v: &str| {
-        v.trim()
-            .parse::<u32>()
-            .map_err(|e| format!("size `{s}`: {e}"))
-    };
-    Ok((n(w)?, n(h)?))
-}
-
 /// One demo image: how it is made and how it compares with Mesa.
 struct Demo {
     file: String,
@@ -108,22 +50,24 @@ struct Demo {
     note: Option<&'static str>,
 }
 
-/// Loads an embedded lecture scene.
+/// Loads one of the library's built-in lecture scenes.
 fn embedded_scene(name: &str) -> Result<Scene, String> {
-    let text = SCENE_FILES
-        .iter()
-        .find(|(n, _)| *n == name)
-        .map(|(_, t)| *t)
-        .ok_or_else(|| format!("no embedded scene {name}"))?;
-    lecture::parse_scene(text, Path::new(name), |p| {
-        let file = p.file_name().and_then(|f| f.to_str()).unwrap_or("");
-        SCENE_FILES
-            .iter()
-            .find(|(n, _)| *n == file)
-            .map(|(_, t)| t.as_bytes().to_vec())
-            .ok_or_else(|| std::io::Error::new(std::io::ErrorKind::NotFound, "not embedded"))
-    })
-    .map_err(|e| e.to_string())
+    lecture::examples::scene(name).map_err(|e| e.to_string())
+}
+
+/// The text of a built-in corpus case (`lecture/cube-flat`).
+fn built_in_case(name: &str) -> Result<(String, &'static str), String> {
+    let file = format!("{name}.glt");
+    minigl_conformance::embedded::case_files()
+        .find(|(rel, _)| *rel == file)
+        .and_then(|(_, bytes)| std::str::from_utf8(bytes).ok())
+        .map(|text| {
+            (
+                format!("{}/{file}", minigl_conformance::embedded::CASES_FOLDER),
+                text,
+            )
+        })
+        .ok_or_else(|| format!("the built-in corpus has no case {name}"))
 }
 
 /// Renders `scene` on minigl with `opts`, recording the calls.
@@ -133,14 +77,12 @@ pub fn render_scene(scene: &Scene, opts: &RenderOptions) -> Result<(Context, Str
     lecture::render(scene, opts, &mut rec).map_err(|e| e.to_string())?;
     let (mut ctx, stream) = rec.finish(opts.width, opts.height);
     if let Some(u) = ctx.unmodelled() {
-        return Err(format!("minigl: {u}"));
+        return Err(u.to_string());
     }
     let error = ctx.get_error();
     if error != GL_NO_ERROR {
         let name = enum_name(error).unwrap_or("an unknown error");
-        return Err(format!(
-            "minigl: GL reported {name} while rendering the scene"
-        ));
+        return Err(format!("GL reported {name} while rendering the scene"));
     }
     Ok((ctx, stream))
 }
@@ -156,10 +98,11 @@ fn scene_class(opts: &RenderOptions) -> Option<Class> {
     }
 }
 
-fn stream_demo(file: &str, text: &str) -> Result<Demo, String> {
-    let stream = glt::parse(text, file).map_err(|e| e.to_string())?;
-    let header = crate::case::parse_header(text, file)?;
-    let ours = conformance::render_minigl(&stream)?;
+fn stream_demo(file: &str, case: &str) -> Result<Demo, String> {
+    let (path, text) = built_in_case(case)?;
+    let stream = glt::parse(text, &path).map_err(|e| e.to_string())?;
+    let header = minigl_conformance::case::parse_header(text, &path)?;
+    let ours = run::render_minigl(&stream)?;
     Ok(Demo {
         file: file.to_string(),
         image: ours.image,
@@ -181,6 +124,15 @@ fn scene_demo(file: &str, scene: &Scene, opts: &RenderOptions) -> Result<Demo, S
     })
 }
 
+/// `1 pixel differs`, `3 pixels differ`.
+pub fn pixels_differ(n: usize) -> String {
+    if n == 1 {
+        "1 pixel differs".to_string()
+    } else {
+        format!("{n} pixels differ")
+    }
+}
+
 /// How minigl's image compares with Mesa's, in a few words.
 pub fn verdict(class: Class, ours: &RgbaImage, mesa: &Rendered, bg: [u8; 4]) -> String {
     if ours == &mesa.image {
@@ -190,8 +142,9 @@ pub fn verdict(class: Class, ours: &RgbaImage, mesa: &Rendered, bg: [u8; 4]) -> 
     let m = &c.metrics;
     if c.passed() {
         format!(
-            "{class} match ({} pixels differ, max |Δ| {})",
-            m.differing, m.max_delta
+            "{class} match ({}, max |Δ| {})",
+            pixels_differ(m.differing),
+            m.max_delta
         )
     } else {
         format!("DIFFERS under {class}: {}", c.failures.join("; "))
@@ -216,10 +169,11 @@ fn side_by_side(images: &[RgbaImage]) -> RgbaImage {
 /// The default job.
 pub fn run_demos(args: &DemoArgs) -> Result<ExitCode, String> {
     std::fs::create_dir_all(&args.out).map_err(|e| format!("{}: {e}", args.out.display()))?;
+    check_writable_dir(&args.out)?;
     let mesa = if args.no_mesa {
         Err("not asked for".to_string())
     } else {
-        conformance::probe_mesa(Backend::Egl, Driver::Llvmpipe)
+        run::probe_mesa(Backend::Egl, Driver::Llvmpipe)
     };
     if let Err(e) = &mesa {
         if !args.no_mesa {
@@ -254,9 +208,7 @@ pub fn run_demos(args: &DemoArgs) -> Result<ExitCode, String> {
     let mut failed = false;
     for d in demos.iter().chain(&panels) {
         let path = args.out.join(&d.file);
-        d.image
-            .save(&path)
-            .map_err(|e| format!("{}: {e}", path.display()))?;
+        ImageOutput::prepare(&path)?.write(&d.image)?;
         let mut line = format!(
             "{}  {}x{}",
             path.display(),
@@ -280,9 +232,7 @@ pub fn run_demos(args: &DemoArgs) -> Result<ExitCode, String> {
         outln!("{line}");
     }
     let path = args.out.join("sphere-flat-gouraud-phong.png");
-    figure
-        .save(&path)
-        .map_err(|e| format!("{}: {e}", path.display()))?;
+    ImageOutput::prepare(&path)?.write(&figure)?;
     outln!(
         "{}  {}x{}  flat | Gouraud | Phong",
         path.display(),
@@ -296,61 +246,23 @@ pub fn run_demos(args: &DemoArgs) -> Result<ExitCode, String> {
     })
 }
 
-/// `minigl render IN -o OUT.png`.
-pub fn run_render(a: &RenderArgs) -> Result<ExitCode, String> {
-    let is_scene = a.input.extension().is_some_and(|e| e == "scn");
-    let (image, queries) = if is_scene {
-        let scene = Scene::load(&a.input).map_err(|e| e.to_string())?;
-        let (width, height) = a.size.unwrap_or((512, 512));
-        let opts = RenderOptions {
-            mode: a.mode.unwrap_or_default(),
-            lighting: a.lighting.unwrap_or_default(),
-            light_at: a.light.unwrap_or_default(),
-            width,
-            height,
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn one_pixel_differs_and_two_pixels_differ() {
+        assert_eq!(pixels_differ(1), "1 pixel differs");
+        assert_eq!(pixels_differ(2), "2 pixels differ");
+        assert_eq!(pixels_differ(0), "0 pixels differ");
+        let ours = RgbaImage::from_pixel(4, 4, image::Rgba([100, 100, 100, 255]));
+        let mut theirs = ours.clone();
+        theirs.put_pixel(2, 2, image::Rgba([101, 100, 100, 255]));
+        let mesa = Rendered {
+            image: theirs,
+            queries: Vec::new(),
         };
-        let (ctx, stream) = render_scene(&scene, &opts)?;
-        if let Some(p) = &a.emit_glt {
-            std::fs::write(p, glt::write(&stream)).map_err(|e| format!("{}: {e}", p.display()))?;
-        }
-        if a.mesa {
-            let m =
-                render_mesa(&stream, Backend::Egl, Driver::Llvmpipe).map_err(|e| e.to_string())?;
-            (m.image, Vec::new())
-        } else {
-            (ctx.to_image(), Vec::new())
-        }
-    } else {
-        if a.mode.is_some()
-            || a.lighting.is_some()
-            || a.light.is_some()
-            || a.size.is_some()
-            || a.emit_glt.is_some()
-        {
-            return Err(format!(
-                "{}: --mode, --lighting, --light, --size and --emit-glt apply to .scn scenes only",
-                a.input.display()
-            ));
-        }
-        let stream = glt::parse_file(&a.input).map_err(|e| e.to_string())?;
-        let r = if a.mesa {
-            render_mesa(&stream, Backend::Egl, Driver::Llvmpipe).map_err(|e| e.to_string())?
-        } else {
-            conformance::render_minigl(&stream)?
-        };
-        (r.image, r.queries)
-    };
-    image
-        .save(&a.output)
-        .map_err(|e| format!("{}: {e}", a.output.display()))?;
-    for q in queries {
-        outln!("{q}");
+        let v = verdict(Class::Shaded, &ours, &mesa, [0, 0, 0, 0]);
+        assert_eq!(v, "SHADED match (1 pixel differs, max |Δ| 1)");
     }
-    eprintln!(
-        "{}  {}x{}",
-        a.output.display(),
-        image.width(),
-        image.height()
-    );
-    Ok(ExitCode::SUCCESS)
 }

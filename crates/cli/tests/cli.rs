@@ -92,7 +92,7 @@ fn conformance_closing_line_and_exit_code() {
     let html = std::fs::read_to_string(dir.join("rep/index.html")).unwrap();
     assert!(html.contains("a/quad") && html.contains("FAIL"));
     for suffix in ["minigl", "mesa", "diff"] {
-        assert!(dir.join(format!("rep/img/a__quad.{suffix}.png")).exists());
+        assert!(dir.join(format!("rep/img/a~2Fquad.{suffix}.png")).exists());
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -251,4 +251,248 @@ fn the_memory_probe_measures_the_framebuffer_in_a_process_of_its_own() {
         "{}",
         stderr(&bad)
     );
+}
+
+/// Writes the pyramid scene and its object file into `dir`.
+fn pyramid_files(dir: &Path) -> PathBuf {
+    for f in ["pyramid.scn", "pyramid.des"] {
+        std::fs::copy(repo().join("examples/scenes").join(f), dir.join(f)).unwrap();
+    }
+    dir.join("pyramid.scn")
+}
+
+#[test]
+fn phong_on_mesa_is_refused_before_any_work() {
+    let dir = scratch("phong-mesa");
+    pyramid_files(&dir);
+    let r = minigl(
+        &[
+            "render",
+            "pyramid.scn",
+            "--mode",
+            "phong",
+            "--mesa",
+            "-o",
+            "p.png",
+        ],
+        &dir,
+    );
+    assert_eq!(r.status.code(), Some(2), "{}", stderr(&r));
+    let e = stderr(&r);
+    assert!(e.contains("Phong shading is minigl's own extension"), "{e}");
+    assert!(!dir.join("p.png").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_output_format_is_decided_first_and_nothing_is_written_on_error() {
+    let dir = scratch("formats");
+    std::fs::write(dir.join("q.glt"), FLAT_CASE).unwrap();
+    for (out, want) in [
+        ("out.jpg", "cannot write `.jpg` images"),
+        ("out", "no file extension"),
+        ("missing/out.png", "does not exist"),
+    ] {
+        let r = minigl(&["render", "q.glt", "-o", out], &dir);
+        assert_eq!(r.status.code(), Some(2), "{out}");
+        assert!(stderr(&r).contains(want), "{out}: {}", stderr(&r));
+        assert!(!dir.join(out).exists(), "{out} was written");
+        assert!(
+            stdout(&r).is_empty(),
+            "{out}: work was done: {}",
+            stdout(&r)
+        );
+    }
+    // PNG and PPM both work, with the same pixels.
+    let png = minigl(&["render", "q.glt", "-o", "q.png"], &dir);
+    assert!(png.status.success(), "{}", stderr(&png));
+    let ppm = minigl(&["render", "q.glt", "-o", "q.ppm"], &dir);
+    assert!(ppm.status.success(), "{}", stderr(&ppm));
+    let bytes = std::fs::read(dir.join("q.ppm")).unwrap();
+    assert!(bytes.starts_with(b"P6\n8 8\n255\n"));
+    let rgb = &bytes[b"P6\n8 8\n255\n".len()..];
+    let img = image::open(dir.join("q.png")).unwrap().to_rgba8();
+    let want: Vec<u8> = img.pixels().flat_map(|p| [p[0], p[1], p[2]]).collect();
+    assert_eq!(rgb, want.as_slice());
+    // An unwritable folder is found before the work.
+    let ro = dir.join("ro");
+    std::fs::create_dir_all(&ro).unwrap();
+    let mut perm = std::fs::metadata(&ro).unwrap().permissions();
+    perm.set_readonly(true);
+    std::fs::set_permissions(&ro, perm).unwrap();
+    let probe = std::fs::File::create(ro.join("probe"));
+    if probe.is_err() {
+        // Not running as a user who ignores permissions.
+        let r = minigl(&["render", "q.glt", "-o", "ro/q.png"], &dir);
+        assert_eq!(r.status.code(), Some(2));
+        assert!(stderr(&r).contains("cannot write here"), "{}", stderr(&r));
+        assert!(stdout(&r).is_empty(), "the stream ran: {}", stdout(&r));
+    }
+    let mut perm = std::fs::metadata(&ro).unwrap().permissions();
+    #[allow(clippy::permissions_set_readonly_false)]
+    perm.set_readonly(false);
+    std::fs::set_permissions(&ro, perm).unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn an_object_file_is_not_parsed_as_a_stream() {
+    let dir = scratch("des");
+    pyramid_files(&dir);
+    let r = minigl(&["render", "pyramid.des", "-o", "p.png"], &dir);
+    assert_eq!(r.status.code(), Some(2));
+    let e = stderr(&r);
+    assert!(
+        e.contains("lecture object file") && e.contains(".scn"),
+        "{e}"
+    );
+    assert!(!e.contains("unknown function"), "{e}");
+    // Content decides for other names: a scene called `view.txt` renders as a scene.
+    std::fs::copy(dir.join("pyramid.scn"), dir.join("view.txt")).unwrap();
+    let r = minigl(
+        &["render", "view.txt", "--size", "32x32", "-o", "v.png"],
+        &dir,
+    );
+    assert!(r.status.success(), "{}", stderr(&r));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_filter_that_matches_nothing_says_so() {
+    let dir = scratch("filter");
+    let r = minigl(
+        &["conformance", "--golden-only", "--filter", "no-such-case"],
+        &dir,
+    );
+    assert_eq!(r.status.code(), Some(2));
+    let e = stderr(&r);
+    assert!(e.contains("no case matched --filter `no-such-case`"), "{e}");
+    assert!(e.contains("built-in corpus"), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn an_unwritable_report_is_found_before_the_run() {
+    let dir = scratch("report");
+    std::fs::write(dir.join("file"), "not a folder").unwrap();
+    let r = minigl(
+        &["conformance", "--golden-only", "--report", "file/sub"],
+        &dir,
+    );
+    assert_eq!(r.status.code(), Some(2));
+    assert!(stderr(&r).contains("--report file/sub"), "{}", stderr(&r));
+    assert!(
+        !stdout(&r).contains("passed"),
+        "the corpus ran: {}",
+        stdout(&r)
+    );
+    let b = minigl(
+        &[
+            "bench",
+            "--no-mesa",
+            "--frames",
+            "1",
+            "--filter",
+            "W1",
+            "--report",
+            "file/sub",
+        ],
+        &dir,
+    );
+    assert_eq!(b.status.code(), Some(2));
+    assert!(stderr(&b).contains("--report file/sub"), "{}", stderr(&b));
+    assert!(!stderr(&b).contains("[1/"), "the bench ran: {}", stderr(&b));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn bench_options_are_checked_and_progress_is_shown() {
+    let dir = scratch("bench");
+    let zero = minigl(&["bench", "--frames", "0"], &dir);
+    assert_eq!(zero.status.code(), Some(2));
+    assert!(stderr(&zero).contains("--frames"), "{}", stderr(&zero));
+    let slow = minigl(&["bench", "--profile", "slow"], &dir);
+    assert_eq!(slow.status.code(), Some(2));
+    let e = stderr(&slow);
+    assert!(
+        e.contains("invalid value 'slow'") && e.contains("exact"),
+        "{e}"
+    );
+    let none = minigl(&["bench", "--filter", "W9"], &dir);
+    assert_eq!(none.status.code(), Some(2));
+    assert!(
+        stderr(&none).contains("no workload matched --filter `W9`"),
+        "{}",
+        stderr(&none)
+    );
+    // W1 on minigl only: one progress line per renderer run (stderr is not a terminal
+    // here), then the table with its legend.
+    let ok = minigl(
+        &[
+            "bench",
+            "--no-mesa",
+            "--frames",
+            "1",
+            "--filter",
+            "W1",
+            "--profile",
+            "fast",
+        ],
+        &dir,
+    );
+    assert!(ok.status.success(), "{}", stderr(&ok));
+    let e = stderr(&ok);
+    assert!(e.contains("minigl bench: [1/1] W1 minigl fast ×1"), "{e}");
+    let out = stdout(&ok);
+    assert!(out.contains("thr: threads"), "{out}");
+    assert!(out.contains("×llvm0: time relative to llvmpipe"), "{out}");
+    assert!(out.contains("def = the driver's default"), "{out}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn one_prefix_on_errors() {
+    let dir = scratch("prefix");
+    std::fs::write(dir.join("u.glt"), "glBegin GL_TRIANGLES\nglTexImage2D\n").unwrap();
+    let r = minigl(&["render", "u.glt", "-o", "u.png"], &dir);
+    assert_eq!(r.status.code(), Some(2));
+    let e = stderr(&r);
+    assert!(e.starts_with("minigl: "), "{e}");
+    assert!(!e.contains("minigl: minigl:"), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn outside_a_checkout_the_bare_command_writes_nothing() {
+    let dir = scratch("bare");
+    let r = minigl(&[], &dir);
+    assert_eq!(r.status.code(), Some(2));
+    assert!(
+        !dir.join("out").exists(),
+        "the demos were written outside a checkout"
+    );
+    let e = stderr(&r);
+    assert!(e.contains("minigl demos --out DIR"), "{e}");
+    let help = minigl(&["--help"], &dir);
+    assert!(stdout(&help).contains("With no command, inside a minigl checkout"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_built_in_corpus_runs_from_any_folder() {
+    // From a folder with nothing in it, against the goldens built into the binary.
+    let dir = scratch("anywhere");
+    let r = minigl(
+        &["conformance", "--golden-only", "--filter", "depth/func-"],
+        &dir,
+    );
+    let out = stdout(&r);
+    assert!(r.status.success(), "{out}{}", stderr(&r));
+    let last = out.lines().last().unwrap_or("");
+    assert!(
+        last.ends_with(" passed, 0 failed") && !last.starts_with("0 "),
+        "{out}"
+    );
+    assert!(out.contains("from the built-in corpus"), "{out}");
+    let _ = std::fs::remove_dir_all(&dir);
 }

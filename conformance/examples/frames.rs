@@ -1,12 +1,17 @@
-//! Draws `FRAMES` frames of one bench workload in one profile and nothing else, and
-//! prints the colour difference of the last frame against the `exact` profile: a
-//! harness for `valgrind --tool=callgrind --toggle-collect='minigl_cli::bench::draw*'`
+//! Draws `FRAMES` frames of one bench workload in one profile and prints one line saying
+//! what it drew: a harness for
+//! `valgrind --tool=callgrind --toggle-collect='minigl_conformance::bench::workloads::draw*'`
 //! (instructions per frame = collected / FRAMES).
 //!
-//! Usage: `frames W3|W3u|W4|W1|W2|W5 exact|fast|reference FRAMES`
+//! With `FRAMES_DIFF=1` in the environment it also draws one `exact` frame and prints the
+//! last frame's colour difference against it (largest, mean and pixels over 2, then per
+//! channel). That frame is drawn by the same `draw`, so leave the variable unset while
+//! counting instructions.
+//!
+//! Usage: `cargo run --release -p minigl-conformance --example frames -- W3|W3u|W4|W1|W2|W5 exact|fast|reference FRAMES`
 
 use minigl::{Context, Profile};
-use minigl_cli::bench::{diff, draw, Data, Workload};
+use minigl_conformance::bench::{diff, draw, Data, Workload};
 
 /// Bytes per RGBA8 pixel.
 const CHANNELS: usize = 4;
@@ -41,11 +46,20 @@ fn run() -> Result<(), String> {
     let frames: usize = frames_arg
         .parse()
         .map_err(|_| format!("frame count {frames_arg:?} is not a number"))?;
+    if frames == 0 {
+        return Err("frame count 0: draw at least one frame".to_string());
+    }
     let data = Data::new();
     let mut ctx = Context::with_profile(w.size(), w.size(), profile).map_err(|e| e.to_string())?;
     for _ in 0..frames {
         draw(w, &data, &mut ctx);
     }
+    println!(
+        "{}: {frames} frames in the {profile} profile, {}x{}",
+        w.name(),
+        w.size(),
+        w.size()
+    );
     if std::env::var_os("FRAMES_DIFF").is_some() {
         let mut exact =
             Context::with_profile(w.size(), w.size(), Profile::Exact).map_err(|e| e.to_string())?;

@@ -2,18 +2,19 @@
 //! can be loaded; with `CI=true` a Mesa that cannot be loaded is a failure).
 
 use minigl::glt::SIGNATURES;
-use minigl_cli::case::{self, Case};
-use minigl_cli::compare::Class;
-use minigl_cli::conformance::{
-    self, default_jobs, par_map, parse_case, read_golden, render_mesa, Reference,
+use minigl_conformance::case::{self, Case};
+use minigl_conformance::compare::Class;
+use minigl_conformance::corpus;
+use minigl_conformance::run::{
+    self as conformance, default_jobs, par_map, parse_case, read_golden, render_mesa, Goldens,
+    Reference,
 };
-use minigl_cli::corpus;
 use minigl_mesa::{Backend, Driver, MesaError};
 use std::collections::{BTreeMap, HashSet};
 use std::path::PathBuf;
 
 fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../conformance")
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
 fn cases() -> Vec<Case> {
@@ -179,7 +180,7 @@ fn minigl_matches_the_goldens() {
     let cases = cases();
     let results = conformance::run_all(
         &cases,
-        &Reference::Golden(golden_dir()),
+        &Reference::Golden(Goldens::Dir(golden_dir())),
         default_jobs(),
         |_| {},
     );
@@ -227,7 +228,7 @@ fn goldens_are_current_and_egl_equals_osmesa() {
         return;
     }
     let cases = cases();
-    let dir = golden_dir();
+    let dir = Goldens::Dir(golden_dir());
     let problems: Vec<String> = par_map(
         &cases,
         default_jobs(),
@@ -279,7 +280,7 @@ fn goldens_are_current_and_egl_equals_osmesa() {
 /// fails what it should (the finer cases are unit tests in `compare.rs`).
 mod classes {
     use image::{Rgba, RgbaImage};
-    use minigl_cli::compare::{compare, Class};
+    use minigl_conformance::compare::{compare, Class};
 
     const BG: [u8; 4] = [51, 51, 51, 255];
 

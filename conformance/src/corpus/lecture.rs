@@ -13,8 +13,9 @@
 //! The window is [`SIZE`]×[`SIZE`]: one screen unit is one pixel, so this is the
 //! central part of the scene's 512×512 view.
 //!
-//! The scene and object files are compiled in, so generation does not depend on the
-//! working directory; a test checks the list against `examples/scenes/*.scn`.
+//! The scene and object files are the library's built-in copies
+//! ([`minigl::lecture::examples`]), so generation does not depend on the working
+//! directory.
 
 use super::{reasons, GenCase};
 use crate::compare::Class;
@@ -23,7 +24,6 @@ use minigl::glt::{self, Recorder};
 use minigl::lecture::{self, LightAt, Lighting, Mode, RenderOptions, Scene};
 use minigl::{Context, Gl};
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
 
 /// The window width and height of every lecture scene case.
 pub const SIZE: u32 = 160;
@@ -32,56 +32,8 @@ pub const SIZE: u32 = 160;
 /// lecture-lighting cases.
 pub const EXTRA_MODES_MAX_BYTES: usize = 150_000;
 
-/// The example scenes (`.scn`), by file name, with their text.
-const SCENES: &[(&str, &str)] = &[
-    (
-        "cube.scn",
-        include_str!("../../../../examples/scenes/cube.scn"),
-    ),
-    (
-        "multi.scn",
-        include_str!("../../../../examples/scenes/multi.scn"),
-    ),
-    (
-        "pyramid.scn",
-        include_str!("../../../../examples/scenes/pyramid.scn"),
-    ),
-    (
-        "sphere.scn",
-        include_str!("../../../../examples/scenes/sphere.scn"),
-    ),
-    (
-        "torus.scn",
-        include_str!("../../../../examples/scenes/torus.scn"),
-    ),
-];
-
-/// The object files (`.des`) the scenes name, by file name, with their text.
-const OBJECTS: &[(&str, &str)] = &[
-    (
-        "cube.des",
-        include_str!("../../../../examples/scenes/cube.des"),
-    ),
-    (
-        "floor.des",
-        include_str!("../../../../examples/scenes/floor.des"),
-    ),
-    (
-        "pyramid.des",
-        include_str!("../../../../examples/scenes/pyramid.des"),
-    ),
-    (
-        "sphere.des",
-        include_str!("../../../../examples/scenes/sphere.des"),
-    ),
-    (
-        "torus.des",
-        include_str!("../../../../examples/scenes/torus.des"),
-    ),
-];
-
 /// The folder the scene files are named in (in `about:` lines and parse errors).
-const FOLDER: &str = "examples/scenes";
+const FOLDER: &str = lecture::examples::FOLDER;
 
 /// One recorded rendering: display mode and lighting.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -165,25 +117,6 @@ impl Variant {
     }
 }
 
-/// Parses the compiled-in scene `file`, resolving its object files in [`OBJECTS`].
-fn load(file: &str, text: &str) -> Result<Scene, String> {
-    let path = PathBuf::from(FOLDER).join(file);
-    lecture::parse_scene(text, &path, |p: &Path| {
-        let name = p.file_name().and_then(|n| n.to_str()).unwrap_or("");
-        OBJECTS
-            .iter()
-            .find(|(n, _)| *n == name)
-            .map(|(_, t)| t.as_bytes().to_vec())
-            .ok_or_else(|| {
-                std::io::Error::new(
-                    std::io::ErrorKind::NotFound,
-                    format!("{} is not compiled into the corpus generator", p.display()),
-                )
-            })
-    })
-    .map_err(|e| e.to_string())
-}
-
 /// Renders `scene` on minigl through a [`Recorder`] and returns the stream text.
 fn record(scene: &Scene, v: Variant) -> Result<String, String> {
     let opts = RenderOptions {
@@ -232,13 +165,47 @@ fn case(stem: &str, file: &str, v: Variant, body: &str) -> GenCase {
     }
 }
 
-/// Every lecture scene case. A scene that fails to load or render is reported on
-/// standard error and left out (the tests require every scene's cases).
+/// The lecture's OpenGL sample, its lit cube, as the library's built-in streams give it
+/// (`examples/lecture-cube-{flat,smooth}.glt`), with the case header in front.
+fn sample_cases() -> Vec<GenCase> {
+    lecture::examples::STREAMS
+        .iter()
+        .map(|(file, body)| {
+            let stem = file.trim_start_matches("lecture-").trim_end_matches(".glt");
+            let shade = if stem.ends_with("flat") {
+                "GL_FLAT"
+            } else {
+                "GL_SMOOTH"
+            };
+            let text = format!(
+                "# class: SHADED\n# about: the lecture's OpenGL sample: the lit cube, one normal \
+                 per face, glShadeModel({shade}), as the lecture gives it (examples/{file}; lit \
+                 colours, hence SHADED)\n{body}"
+            );
+            GenCase {
+                name: format!("lecture/{stem}"),
+                class: Class::Shaded,
+                text,
+            }
+        })
+        .collect()
+}
+
+/// Every lecture case: the lecture's OpenGL sample, and every example scene. A scene
+/// that fails to load or render is reported on standard error and left out (the tests
+/// require every scene's cases).
 pub fn cases() -> Vec<GenCase> {
+    let mut out = sample_cases();
+    out.extend(scene_cases());
+    out
+}
+
+/// The cases of every example scene.
+fn scene_cases() -> Vec<GenCase> {
     let mut out = Vec::new();
-    for (file, text) in SCENES {
+    for file in lecture::examples::scene_names() {
         let stem = file.trim_end_matches(".scn");
-        let scene = match load(file, text) {
+        let scene = match lecture::examples::scene(file) {
             Ok(s) => s,
             Err(e) => {
                 eprintln!("minigl gen-corpus: lecture scene {file}: {e}");
@@ -281,37 +248,10 @@ pub fn cases() -> Vec<GenCase> {
 mod tests {
     use super::*;
 
-    fn scene_dir() -> PathBuf {
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/scenes")
-    }
-
-    fn listed(ext: &str) -> Vec<String> {
-        let mut names: Vec<String> = std::fs::read_dir(scene_dir())
-            .expect("examples/scenes")
-            .filter_map(|e| e.ok())
-            .map(|e| e.file_name().to_string_lossy().to_string())
-            .filter(|n| n.ends_with(ext))
-            .collect();
-        names.sort();
-        names
-    }
-
-    #[test]
-    fn the_compiled_in_files_are_the_example_scenes() {
-        let scenes: Vec<String> = SCENES.iter().map(|(n, _)| n.to_string()).collect();
-        assert_eq!(scenes, listed(".scn"));
-        let objects: Vec<String> = OBJECTS.iter().map(|(n, _)| n.to_string()).collect();
-        assert_eq!(objects, listed(".des"));
-        for (name, text) in SCENES.iter().chain(OBJECTS) {
-            let on_disk = std::fs::read_to_string(scene_dir().join(name)).unwrap();
-            assert_eq!(*text, on_disk, "{name}");
-        }
-    }
-
     #[test]
     fn every_scene_has_its_gl_lighting_cases_and_small_scenes_every_mode() {
         let cases = cases();
-        for (file, _) in SCENES {
+        for file in lecture::examples::scene_names() {
             let stem = file.trim_end_matches(".scn");
             let has = |v: &str| {
                 cases
@@ -357,8 +297,23 @@ mod tests {
     }
 
     #[test]
+    fn the_sample_cases_are_the_built_in_streams_with_a_header() {
+        let cases = sample_cases();
+        assert_eq!(cases.len(), 2);
+        for (c, (file, body)) in cases.iter().zip(lecture::examples::STREAMS) {
+            let header = crate::case::parse_header(&c.text, &c.name).unwrap();
+            assert_eq!(header.class, Class::Shaded);
+            assert!(header.about.contains(file), "{}", header.about);
+            let rest = c.text.splitn(3, '\n').nth(2).unwrap();
+            assert_eq!(rest, *body, "{}", c.name);
+        }
+        assert_eq!(cases[0].name, "lecture/cube-flat");
+        assert_eq!(cases[1].name, "lecture/cube-smooth");
+    }
+
+    #[test]
     fn the_streams_parse_and_carry_the_scene_calls() {
-        for c in cases() {
+        for c in scene_cases() {
             let stream = glt::parse(&c.text, &c.name).unwrap_or_else(|e| panic!("{}: {e}", c.name));
             assert_eq!((stream.width, stream.height), (SIZE, SIZE));
             let names: Vec<&str> = stream.calls.iter().map(|k| k.func.name).collect();

@@ -1,14 +1,10 @@
 //! The fuzz targets' bounded run for CI: the seed corpus (every conformance case, the
 //! example scenes and objects) and a few thousand deterministic mutations of it,
-//! through exactly the entry points the fuzzers drive (`fuzz/src/entry.rs`, included
-//! below). No fuzzer binary is needed; a panic is a failure. The coverage-guided runs
+//! through exactly the entry points the fuzzers drive (`minigl_conformance::fuzz`). No fuzzer binary is needed; a panic is a failure. The coverage-guided runs
 //! themselves are `fuzz/run.sh`.
 
-#[path = "../fuzz/src/entry.rs"]
-#[allow(dead_code)]
-mod entry;
+use minigl_conformance::fuzz as entry;
 
-use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// Mutations per target.
@@ -19,31 +15,23 @@ const DES_MUTATIONS: usize = 4000;
 /// Seeds larger than this are replayed as seeds but not mutated (the 10^6-vertex case).
 const MUTATE_MAX_LEN: usize = 64 * 1024;
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn files(dir: &Path, ext: &str, out: &mut Vec<PathBuf>) {
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        return;
-    };
-    for e in entries.flatten() {
-        let p = e.path();
-        if p.is_dir() {
-            files(&p, ext, out);
-        } else if p.extension().is_some_and(|x| x == ext) {
-            out.push(p);
-        }
+/// The seeds of a target: the built-in corpus (`glt`) or the library's example scenes
+/// and objects (`scn`, `des`), sorted by name.
+fn seeds(ext: &str) -> Vec<Vec<u8>> {
+    if ext == "glt" {
+        return minigl_conformance::embedded::case_files()
+            .map(|(_, bytes)| bytes.to_vec())
+            .collect();
     }
-}
-
-fn seeds(dir: &str, ext: &str) -> Vec<Vec<u8>> {
-    let mut paths = Vec::new();
-    files(&root().join(dir), ext, &mut paths);
-    paths.sort();
-    paths
+    let mut files: Vec<(&str, &str)> = minigl::lecture::examples::FILES
         .iter()
-        .map(|p| std::fs::read(p).unwrap_or_else(|e| panic!("{}: {e}", p.display())))
+        .copied()
+        .filter(|(name, _)| name.ends_with(&format!(".{ext}")))
+        .collect();
+    files.sort();
+    files
+        .iter()
+        .map(|(_, text)| text.as_bytes().to_vec())
         .collect()
 }
 
@@ -210,21 +198,21 @@ fn run(name: &str, seeds: &[Vec<u8>], mutations: usize, f: fn(&[u8]), rng_seed: 
 
 #[test]
 fn glt_seeds_and_mutations_parse_write_and_replay() {
-    let seeds = seeds("conformance/cases", "glt");
+    let seeds = seeds("glt");
     assert!(seeds.len() > 300, "{} .glt seeds", seeds.len());
     run("glt", &seeds, GLT_MUTATIONS, entry::glt, 1);
 }
 
 #[test]
 fn scn_seeds_and_mutations_parse_and_render() {
-    let seeds = seeds("examples/scenes", "scn");
+    let seeds = seeds("scn");
     assert!(seeds.len() >= 4);
     run("scn", &seeds, SCN_MUTATIONS, entry::scn, 2);
 }
 
 #[test]
 fn des_seeds_and_mutations_parse_and_render() {
-    let seeds = seeds("examples/scenes", "des");
+    let seeds = seeds("des");
     assert!(seeds.len() >= 4);
     run("des", &seeds, DES_MUTATIONS, entry::des, 3);
 }

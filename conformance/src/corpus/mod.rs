@@ -1,5 +1,5 @@
 //! The generator of the conformance corpus (`minigl gen-corpus`): every stream under
-//! `conformance/cases/` except the hand-copied lecture cube cases ([`HAND_WRITTEN`]) is
+//! `conformance/cases/` except the hand-written cases ([`HAND_WRITTEN`]) is
 //! written by this module,
 //! deterministically from a seed, so the committed files can be checked to be current.
 //!
@@ -20,9 +20,8 @@ mod state;
 /// The seed the committed corpus is generated with.
 pub const DEFAULT_SEED: u64 = 1;
 
-/// Cases (paths below `conformance/cases/` without `.glt`) written by hand, not generated:
-/// the lecture's OpenGL sample, copied from the shared cases.
-pub const HAND_WRITTEN: &[&str] = &["lecture/cube-flat", "lecture/cube-smooth"];
+/// Cases (paths below `conformance/cases/` without `.glt`) written by hand, not generated.
+pub const HAND_WRITTEN: &[&str] = &[];
 
 /// One generated stream.
 #[derive(Clone, Debug, PartialEq)]

@@ -2,7 +2,7 @@
 //! its size with a point of each renderer's colour, and the page holds the table and
 //! the plot.
 
-use minigl_cli::bench::{self, Diff, Row, PLOT_SIZE};
+use minigl_conformance::bench::{self, Diff, Row, PLOT_SIZE};
 use std::path::PathBuf;
 
 fn row(workload: &'static str, renderer: &'static str, profile: &str, ms: f64) -> Row {

@@ -1,4 +1,5 @@
-//! Conformance cases on disk: `conformance/cases/**/*.glt`, each with a header of
+//! Conformance cases: `conformance/cases/**/*.glt` (built into the library, or read
+//! from a folder), each with a header of
 //! `# class: EXACT|SHADED|LOOSE`, `# about: ...` and, for a LOOSE case, `# reason: ...`
 //! naming the spec section that allows the looser comparison.
 
@@ -78,6 +79,55 @@ pub fn parse_header(text: &str, file: &str) -> Result<Header, String> {
         about,
         reason,
     })
+}
+
+/// Where cases are read from.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Cases {
+    /// The corpus built into the library ([`crate::embedded`]).
+    BuiltIn,
+    /// Every `*.glt` below this folder.
+    Dir(PathBuf),
+}
+
+impl Cases {
+    /// The cases, sorted by name, with their headers read.
+    pub fn load(&self) -> Result<Vec<Case>, String> {
+        match self {
+            Cases::BuiltIn => built_in(),
+            Cases::Dir(dir) => discover(dir),
+        }
+    }
+
+    /// `the built-in corpus` or the folder.
+    pub fn describe(&self) -> String {
+        match self {
+            Cases::BuiltIn => "the built-in corpus".to_string(),
+            Cases::Dir(d) => d.display().to_string(),
+        }
+    }
+}
+
+/// The corpus built into the library, sorted by name, with its headers read.
+pub fn built_in() -> Result<Vec<Case>, String> {
+    let mut cases = Vec::new();
+    for (rel, bytes) in crate::embedded::case_files() {
+        let path = Path::new(crate::embedded::CASES_FOLDER).join(rel);
+        let text = std::str::from_utf8(bytes)
+            .map_err(|e| format!("{}: not UTF-8: {e}", path.display()))?
+            .to_string();
+        let header = parse_header(&text, &path.display().to_string())?;
+        cases.push(Case {
+            name: rel.strip_suffix(".glt").unwrap_or(rel).to_string(),
+            path,
+            class: header.class,
+            about: header.about,
+            reason: header.reason,
+            text,
+        });
+    }
+    cases.sort_by(|a, b| a.name.cmp(&b.name));
+    Ok(cases)
 }
 
 /// Every `*.glt` below `dir`, sorted by name, with its header read.

@@ -3,7 +3,7 @@
 //! Mesa and amplified-difference images side by side; failures first.
 
 use crate::compare::difference_image;
-use crate::conformance::CaseResult;
+use crate::run::CaseResult;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -24,9 +24,34 @@ pub fn escape(s: &str) -> String {
     out
 }
 
-/// The file-name stem of a case's images (`depth/func-less` → `depth__func-less`).
-fn stem(name: &str) -> String {
-    name.replace('/', "__")
+/// The file-name stem of a case's images: ASCII letters, digits, `.`, `_` and `-` are
+/// kept and every other byte is written `~XX` (hex), so that the stem is one flat file
+/// name, distinct for distinct case names, and safe in a URL and in HTML
+/// (`depth/func-less` → `depth~2Ffunc-less`).
+pub fn stem(name: &str) -> String {
+    let mut out = String::with_capacity(name.len());
+    for b in name.bytes() {
+        if b.is_ascii_alphanumeric() || matches!(b, b'.' | b'_' | b'-') {
+            out.push(char::from(b));
+        } else {
+            let _ = write!(out, "~{b:02X}");
+        }
+    }
+    out
+}
+
+/// Percent-encodes a relative URL path: every byte but unreserved characters and `/`
+/// (RFC 3986 section 2.3).
+pub fn url_path(path: &str) -> String {
+    let mut out = String::with_capacity(path.len());
+    for b in path.bytes() {
+        if b.is_ascii_alphanumeric() || matches!(b, b'.' | b'_' | b'-' | b'~' | b'/') {
+            out.push(char::from(b));
+        } else {
+            let _ = write!(out, "%{b:02X}");
+        }
+    }
+    out
 }
 
 const STYLE: &str = "
@@ -105,7 +130,8 @@ pub fn write_report(
                     .map_err(|e| format!("{}: {e}", dir.join(&file).display()))?;
                 let _ = write!(
                     figures,
-                    "<figure><img src=\"{file}\" alt=\"{label} image of {name}\"><figcaption>{label}</figcaption></figure>",
+                    "<figure><img src=\"{src}\" alt=\"{label} image of {name}\"><figcaption>{label}</figcaption></figure>",
+                    src = escape(&url_path(&file)),
                     name = escape(&r.case.name)
                 );
             }
@@ -117,7 +143,8 @@ pub fn write_report(
                 .map_err(|e| format!("{}: {e}", dir.join(&file).display()))?;
             let _ = write!(
                 figures,
-                "<figure><img src=\"{file}\" alt=\"difference image of {}\"><figcaption>difference</figcaption></figure>",
+                "<figure><img src=\"{}\" alt=\"difference image of {}\"><figcaption>difference</figcaption></figure>",
+                escape(&url_path(&file)),
                 escape(&r.case.name)
             );
         }
@@ -192,7 +219,24 @@ mod tests {
     }
 
     #[test]
-    fn stems_are_flat() {
-        assert_eq!(stem("depth/func-less"), "depth__func-less");
+    fn stems_are_flat_distinct_and_url_safe() {
+        assert_eq!(stem("depth/func-less"), "depth~2Ffunc-less");
+        assert_ne!(stem("a/b"), stem("a__b"));
+        assert_ne!(stem("a~2Fb"), stem("a/b"));
+        for name in ["x y", "q\"<>&'", "50%#?", "é/ü", "../up"] {
+            let s = stem(name);
+            assert!(
+                s.bytes()
+                    .all(|b| b.is_ascii_alphanumeric() || b"._-~".contains(&b)),
+                "{s}"
+            );
+            assert!(
+                !s.contains('/') && s != ".." && !s.starts_with("../"),
+                "{s}"
+            );
+            assert_eq!(url_path(&s), s, "a stem needs no URL encoding");
+            assert_eq!(escape(&s), s, "a stem needs no HTML escaping");
+        }
+        assert_eq!(url_path("img/a b%.png"), "img/a%20b%25.png");
     }
 }

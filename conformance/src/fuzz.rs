@@ -1,6 +1,6 @@
-//! The fuzzed entry points, shared by the fuzz targets (`fuzz/fuzz_targets/*.rs`) and by
-//! the bounded smoke test of the main crate (`tests/fuzz_smoke.rs` includes this file),
-//! so that both drive exactly the same code.
+//! The fuzzed entry points, shared by the fuzz targets (`fuzz/fuzz_targets/*.rs`), the
+//! bounded smoke test (`tests/fuzz_smoke.rs`) and the regression tests
+//! (`tests/fuzz_regressions.rs`), so that all drive exactly the same code.
 //!
 //! Each entry point takes arbitrary bytes and must neither panic nor run away: a parse
 //! error is a normal outcome, anything that parses is replayed or rendered on a small

@@ -1,5 +1,5 @@
 //! Inputs that once broke minigl, each replayed through the fuzz targets' entry points
-//! (`fuzz/src/entry.rs`) and checked for what it broke. A crash found by `fuzz/run.sh`
+//! (`minigl_conformance::fuzz`) and checked for what it broke. A crash found by `fuzz/run.sh`
 //! lands in `fuzz/artifacts/<target>/`; its bytes go here inline as a new test.
 //!
 //! The coverage-guided runs so far (issue 5; libFuzzer through cargo-fuzz with
@@ -10,9 +10,7 @@
 //! (wrong pixels or errors, not panics) at the same entry points, kept so that the
 //! fuzz harness keeps replaying them.
 
-#[path = "../fuzz/src/entry.rs"]
-#[allow(dead_code)]
-mod entry;
+use minigl_conformance::fuzz as entry;
 
 use minigl::glt;
 use std::path::Path;
