@@ -17,7 +17,7 @@
 //! The table of results is printed and written to `target/c-programs.md`.
 
 use image::RgbaImage;
-use minigl_cli::compare::{compare, Class};
+use minigl_conformance::compare::{compare, Class};
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
