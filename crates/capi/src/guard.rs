@@ -24,7 +24,7 @@ pub fn guard<R>(function: &str, default: R, f: impl FnOnce() -> R) -> R {
                 .map(|s| s.to_string())
                 .or_else(|| payload.downcast_ref::<String>().cloned())
                 .unwrap_or_else(|| "unknown panic".into());
-            eprintln!("minigl: internal error in {function}: {what}");
+            crate::warn!("minigl: internal error in {function}: {what}");
             crate::context::with_current(|cc| {
                 if let Some(ctx) = cc.context_mut() {
                     ctx.report_error(minigl::GlError::OutOfMemory);

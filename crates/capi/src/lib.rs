@@ -14,6 +14,16 @@
 //!
 //! `unsafe` lives only in this crate, at the C boundary; each block says why it is sound.
 
+/// Writes a message line to stderr, ignoring a failed write (`eprintln!` would panic, and
+/// no panic may cross the C boundary).
+#[macro_export]
+macro_rules! warn {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr(), $($arg)*);
+    }};
+}
+
 pub mod buffer;
 pub mod composite;
 pub mod context;

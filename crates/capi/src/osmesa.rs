@@ -89,7 +89,7 @@ fn parse_attribs(attribs: &[i32]) -> Option<Visual> {
             OSMESA_CONTEXT_MAJOR_VERSION => major = value,
             OSMESA_CONTEXT_MINOR_VERSION => minor = value,
             _ => {
-                eprintln!("minigl: OSMesaCreateContextAttribs: bad attribute {name:#x}");
+                crate::warn!("minigl: OSMesaCreateContextAttribs: bad attribute {name:#x}");
                 return None;
             }
         }
@@ -100,7 +100,7 @@ fn parse_attribs(attribs: &[i32]) -> Option<Visual> {
     match profile {
         OSMESA_COMPAT_PROFILE if (major, minor) <= MAX_COMPAT_VERSION => Some(v),
         OSMESA_CORE_PROFILE => {
-            eprintln!(
+            crate::warn!(
                 "minigl: OSMesaCreateContextAttribs: core profiles are outside the modelled subset"
             );
             None
@@ -202,13 +202,13 @@ pub extern "C" fn OSMesaMakeCurrent(
             return 0;
         }
         if width as u32 > MAX_VIEWPORT_DIM || height as u32 > MAX_VIEWPORT_DIM {
-            eprintln!("minigl: OSMesaMakeCurrent: {width}x{height} is larger than {MAX_VIEWPORT_DIM}x{MAX_VIEWPORT_DIM}");
+            crate::warn!("minigl: OSMesaMakeCurrent: {width}x{height} is larger than {MAX_VIEWPORT_DIM}x{MAX_VIEWPORT_DIM}");
             return 0;
         }
         {
             let mut cc = lock(&shared);
             let Some(layout) = Layout::of(cc.visual.format, ty) else {
-                eprintln!("minigl: OSMesaMakeCurrent: unsupported format/type");
+                crate::warn!("minigl: OSMesaMakeCurrent: unsupported format/type");
                 return 0;
             };
             if cc.bind_size(width as u32, height as u32).is_err() {
@@ -243,7 +243,7 @@ pub extern "C" fn OSMesaPixelStore(pname: i32, value: i32) {
         context::with_current(|cc| match pname {
             OSMESA_ROW_LENGTH => cc.row_length = value,
             OSMESA_Y_UP => cc.y_up = value != 0,
-            _ => eprintln!("minigl: OSMesaPixelStore: invalid pname {pname:#x}"),
+            _ => crate::warn!("minigl: OSMesaPixelStore: invalid pname {pname:#x}"),
         });
     })
 }
@@ -273,7 +273,7 @@ pub unsafe extern "C" fn OSMesaGetIntegerv(pname: i32, value: *mut i32) {
                 unsafe { value.write_unaligned(v) }
             }
             Some(_) => {}
-            None => eprintln!("minigl: OSMesaGetIntegerv: invalid pname {pname:#x}"),
+            None => crate::warn!("minigl: OSMesaGetIntegerv: invalid pname {pname:#x}"),
         });
     })
 }

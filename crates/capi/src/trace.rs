@@ -54,7 +54,7 @@ pub fn begin(width: u32, height: u32) {
                 atexit(flush_at_exit);
             }
         }
-        Err(e) => eprintln!("minigl: {TRACE_VAR}={path}: cannot create the trace: {e}"),
+        Err(e) => crate::warn!("minigl: {TRACE_VAR}={path}: cannot create the trace: {e}"),
     }
 }
 

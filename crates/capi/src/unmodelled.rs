@@ -40,11 +40,11 @@ pub fn report(what: &str) {
     }
     crate::trace::comment(&format!("{what} is outside the modelled subset"));
     if flag(STRICT_VAR) {
-        eprintln!("minigl: {what} is outside the modelled subset ({STRICT_VAR} is set)");
+        crate::warn!("minigl: {what} is outside the modelled subset ({STRICT_VAR} is set)");
         std::process::exit(STRICT_EXIT_STATUS);
     }
     if !flag(QUIET_VAR) {
-        eprintln!("minigl: {what} is outside the modelled subset");
+        crate::warn!("minigl: {what} is outside the modelled subset");
     }
 }
 

@@ -167,7 +167,7 @@ pub extern "C" fn glutSwapBuffers() {
 #[no_mangle]
 pub extern "C" fn glutMainLoop() {
     note("glutMainLoop");
-    super::main_loop();
+    guard("glutMainLoop", (), super::main_loop);
 }
 
 /// `glutLeaveMainLoop()` (freeglut): the loop ends after the current callback; the

@@ -129,7 +129,7 @@ fn env_number(var: &str) -> Option<f64> {
     match v.trim().parse::<f64>() {
         Ok(n) if n > 0.0 && n.is_finite() => Some(n),
         _ => {
-            eprintln!("minigl: {var}={v:?} is not a positive number; using the default");
+            crate::warn!("minigl: {var}={v:?} is not a positive number; using the default");
             None
         }
     }
@@ -280,8 +280,8 @@ pub fn write_frame() {
     .flatten();
     match saved {
         Some(Ok(())) => {}
-        Some(Err(e)) => eprintln!("minigl: cannot write frame {path}: {e}"),
-        None => eprintln!("minigl: glutSwapBuffers without a window"),
+        Some(Err(e)) => crate::warn!("minigl: cannot write frame {path}: {e}"),
+        None => crate::warn!("minigl: glutSwapBuffers without a window"),
     }
 }
 
@@ -348,7 +348,7 @@ pub fn main_loop() {
             0
         };
         if idle_slots >= MAX_IDLE_SLOTS {
-            eprintln!("minigl: {MAX_IDLE_SLOTS} frame slots without a frame; exiting");
+            crate::warn!("minigl: {MAX_IDLE_SLOTS} frame slots without a frame; exiting");
             finish_loop();
         }
     }
@@ -408,7 +408,7 @@ fn run_window(id: i32) {
         make_current(id);
         match display {
             Some(f) => f(),
-            None => eprintln!("minigl: window {id} has no display callback (glutDisplayFunc)"),
+            None => crate::warn!("minigl: window {id} has no display callback (glutDisplayFunc)"),
         }
         if !double {
             make_current(id);
