@@ -20,8 +20,9 @@ use minigl::gl::{GL_NO_ERROR, GL_RGBA, GL_UNSIGNED_BYTE};
 use minigl::glt::{pname_count, signature, Count, Param};
 use minigl::GlError;
 
-/// Largest `glReadPixels` result minigl fills (bytes); more is `GL_OUT_OF_MEMORY`.
-pub const MAX_READ_BYTES: usize = 1 << 31;
+/// Largest `glReadPixels` result minigl fills (bytes): the largest framebuffer,
+/// 16384² RGBA pixels; more is `GL_OUT_OF_MEMORY`.
+pub const MAX_READ_BYTES: usize = 1 << 30;
 
 /// Reads `n` values of an input array; `None` for a null pointer.
 fn read_in<T: Copy>(p: *const T, n: usize) -> Option<Vec<T>> {
