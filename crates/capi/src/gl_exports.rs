@@ -12,6 +12,10 @@
 //! - `T *` results are written back with the count GL writes, and not at all when the
 //!   call raised an error (GL leaves them unchanged then).
 //! - With no current context the call does nothing and returns 0, as in Mesa.
+//! - Client memory (`mem`/`mems` parameters: vertex arrays, `glDrawElements`' indices,
+//!   `glCallLists`' names) must be copied from the user's pointers at each draw, by the
+//!   extent the draw reads; until this library does that, such a function reports
+//!   itself as outside the modelled subset ([`pending`]) and does nothing.
 #![allow(clippy::missing_safety_doc, clippy::too_many_arguments)]
 
 use crate::context::{self, CContext};
@@ -101,8 +105,26 @@ pub(crate) fn after_call(cc: &mut CContext) {
     cc.flush_trace();
 }
 
+/// Why a wrapper does not make its call.
+enum Refusal {
+    /// A GL error (a null pointer, a size too large).
+    Error(GlError),
+    /// The function reads client memory, which the C layer does not hand over yet
+    /// (made only by the wrappers of functions with `mem`/`mems` parameters).
+    #[allow(dead_code)]
+    ClientMemory,
+}
+
+impl From<GlError> for Refusal {
+    fn from(e: GlError) -> Refusal {
+        Refusal::Error(e)
+    }
+}
+
 macro_rules! c_type {
     (val $t:ty) => { $t };
+    (mem $t:ident) => { *const std::ffi::c_void };
+    (mems $t:ident) => { *const *const std::ffi::c_void };
     (in [$t:ty; $n:literal]) => { *const $t };
     (in [$t:ty]) => { *const $t };
     (out [$t:ty; $n:literal]) => { *mut $t };
@@ -123,6 +145,14 @@ macro_rules! take {
     (val $t:tt, $p:ident, $c:expr, $ints:expr) => {
         Ok::<_, GlError>(((), $p))
     };
+    (mem $t:ident, $p:ident, $c:expr, $ints:expr) => {{
+        let _ = $p;
+        Err::<((), minigl::gl::$t), Refusal>(Refusal::ClientMemory)
+    }};
+    (mems $t:ident, $p:ident, $c:expr, $ints:expr) => {{
+        let _ = $p;
+        Err::<((), Vec<minigl::gl::$t>), Refusal>(Refusal::ClientMemory)
+    }};
     (in [$t:ty; $n:literal], $p:ident, $c:expr, $ints:expr) => {
         read_in($p, $n)
             .map(|v| {
@@ -162,6 +192,12 @@ macro_rules! pass {
     (out [$t:ty], $h:ident) => {
         &mut $h.1[..]
     };
+    (mem $t:ident, $h:ident) => {
+        &$h.1
+    };
+    (mems $t:ident, $h:ident) => {
+        &$h.1[..]
+    };
 }
 
 macro_rules! give_back {
@@ -181,6 +217,14 @@ macro_rules! after {
         context::present($cc)
     };
     ($m:ident, $cc:ident) => {};
+}
+
+/// True when a parameter list has client memory (`mem`/`mems`).
+macro_rules! reads_client_memory {
+    () => { false };
+    (mem $($rest:ident)*) => { true };
+    (mems $($rest:ident)*) => { true };
+    ($k:ident $($rest:ident)*) => { reads_client_memory!($($rest)*) };
 }
 
 macro_rules! ret_ty {
@@ -207,10 +251,14 @@ macro_rules! define_c_gl {
                         };
                         $(
                             #[allow(unused_mut)]
-                            let mut $p = match take!($kind $t, $p, $cname, ints) {
+                            let mut $p = match take!($kind $t, $p, $cname, ints).map_err(Refusal::from) {
                                 Ok(h) => h,
-                                Err(e) => {
+                                Err(Refusal::Error(e)) => {
                                     backend.context_mut().report_error(e);
+                                    return Default::default();
+                                }
+                                Err(Refusal::ClientMemory) => {
+                                    crate::unmodelled::report($cname);
                                     return Default::default();
                                 }
                             };
@@ -237,6 +285,13 @@ minigl::for_each_gl_function!(define_c_gl);
 
 macro_rules! define_address {
     ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)?;)*) => {
+        /// The modelled functions whose C wrappers still report themselves: they read
+        /// client memory, which this library does not copy from C pointers yet.
+        pub fn pending(name: &str) -> bool {
+            const FLAGS: &[(&str, bool)] = &[$(($cname, reads_client_memory!($($kind)*))),*];
+            FLAGS.iter().any(|&(n, pending)| pending && n == name)
+        }
+
         /// The address of the generated wrapper named `name`.
         pub fn address(name: &str) -> Option<*const std::ffi::c_void> {
             Some(match name {

@@ -40,6 +40,15 @@ macro_rules! c_arg {
     (out [$t:ty], $p:ident) => {
         $p.as_mut_ptr()
     };
+    // Client memory: the C wrappers do not read it yet (`gl_exports::pending`).
+    (mem $t:ident, $p:ident) => {{
+        let _ = $p;
+        std::ptr::null()
+    }};
+    (mems $t:ident, $p:ident) => {{
+        let _ = $p;
+        std::ptr::null()
+    }};
 }
 
 macro_rules! define_through_c {
