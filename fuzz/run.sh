@@ -34,8 +34,9 @@ seed() {
         scn) cp ../examples/scenes/*.scn "$dir/" ;;
         des) cp ../examples/scenes/*.des "$dir/" ;;
         # The C entry points: the conformance streams' bytes as call sequences.
-        capi) find ../conformance/cases -name '*.glt' -size -8k | head -64 | while read -r f; do
-                  cp "$f" "$dir/$(basename "$f")"
+        capi) find ../conformance/cases -name '*.glt' -size -8k | while read -r f; do
+                  rel="${f#../conformance/cases/}"
+                  cp "$f" "$dir/${rel//\//_}"
               done ;;
     esac
 }
