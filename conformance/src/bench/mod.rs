@@ -20,8 +20,11 @@ mod memory;
 mod report;
 mod workloads;
 
-use memory::memory_in_child;
-pub use memory::{memory_probe, Memory};
+pub use memory::{
+    long_primitive_line, long_primitive_probe, memory_probe, Memory, LONG_PRIMITIVE,
+    LONG_PRIMITIVE_VERTICES,
+};
+use memory::{memory_in_child, memory_probe_in_child};
 pub use report::{
     plot_rgb, row_label, to_csv, to_html, write_report, ReportFiles, FONT_FILES, PLOT_SIZE,
 };
@@ -485,6 +488,11 @@ vs llvmpipe, vs reference: colour difference from llvmpipe (LP_NUM_THREADS=0) an
 
 /// `minigl bench`.
 pub fn run_bench(args: &BenchArgs) -> Result<ExitCode, String> {
+    if args.memory_probe.as_deref() == Some(LONG_PRIMITIVE) {
+        let m = long_primitive_probe()?;
+        println!("memory {} {}", m.peak_bytes, m.framebuffer_bytes);
+        return Ok(ExitCode::SUCCESS);
+    }
     if let Some(name) = &args.memory_probe {
         let w = Workload::ALL
             .into_iter()
@@ -531,6 +539,10 @@ pub fn run_bench(args: &BenchArgs) -> Result<ExitCode, String> {
         println!("{}", to_json(&rows));
     } else {
         print!("{}{}", to_table(&rows), memory_lines(&rows));
+        match memory_probe_in_child(LONG_PRIMITIVE) {
+            Ok(m) => print!("{}", long_primitive_line(m)),
+            Err(e) => eprintln!("minigl bench: {e}"),
+        }
     }
     if let Some(dir) = &args.report {
         let files = write_report(dir, &rows)?;
