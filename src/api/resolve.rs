@@ -124,6 +124,9 @@ impl Context {
             offset: [offset(2), offset(1), offset(0)],
             shading,
             two_side: lit && st.lighting.two_side,
+            // Neither smooth points and lines nor stipples are modelled yet.
+            pipeline_features: false,
+            polygon_stipple: false,
             separate_specular: lit && st.lighting.separate_specular && shading != Shading::Phong,
             // Mesa interpolates perspective-correctly whatever the hint (GL 1.5 section 5.6: hints
             // may be ignored); the `fast` profile takes GL_FASTEST's screen-linear interpolation.

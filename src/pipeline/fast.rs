@@ -58,6 +58,7 @@ impl FixedAffine {
                 a0: p.a0 * COLOR_SCALE + COLOR_HALF,
                 dx: p.dx * COLOR_SCALE,
                 dy: p.dy * COLOR_SCALE,
+                bias: 0.0,
             }),
         }
     }
@@ -183,7 +184,7 @@ pub fn fill_fixed<D: DepthTest, B: Blend>(
         let Some((color, depth)) = rows.span(y, lo as usize, n) else {
             continue;
         };
-        let fy = y as f32;
+        let fy = cov.plane_y(y);
         let Some((start, step)) = shader.steps(lo, fy, n) else {
             staged::<D, B>(target, z, fy, lo, shader, depth, color);
             continue;
@@ -273,7 +274,7 @@ fn fill_flat_small<D: DepthTest, B: Blend, const Z_CONST: bool>(
         ) else {
             continue;
         };
-        let zrow = RowPlane::new(z, y as f32);
+        let zrow = RowPlane::new(z, cov.plane_y(y));
         let z0 = zrow.depth_at(cov.x0);
         for (i, (d, px)) in depth.iter_mut().zip(color.chunks_exact_mut(4)).enumerate() {
             let inside = (c0 | c1 | c2) >= 0;

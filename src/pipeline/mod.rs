@@ -27,7 +27,7 @@ use raster::{
     fill_triangle, Affine, Flat, Perspective, PhongShader, Plane64, Reference, Rows, Shader,
     Stripe, Target, WithSecondary,
 };
-use setup::{coverage, fixed_area, snap, snap_y_down, Plane, PlaneBasis};
+use setup::{coverage, fixed_area, setup_order, snap, snap_y_down, Plane, PlaneBasis};
 use vertex::Vertex;
 
 use crate::framebuffer::Framebuffer;
@@ -89,6 +89,12 @@ pub struct DrawState {
     pub shading: Shading,
     /// Choose the back colour for back faces (`GL_LIGHT_MODEL_TWO_SIDE` with lighting).
     pub two_side: bool,
+    /// State for which llvmpipe hands rasterization features to Mesa's draw module
+    /// (smooth points or lines, line or polygon stipple), which then also takes over
+    /// two-sided colour and polygon offset (`DrawState::triangles_need_pipeline`).
+    pub pipeline_features: bool,
+    /// `GL_POLYGON_STIPPLE` enabled (Mesa's draw module applies it in its pipeline).
+    pub polygon_stipple: bool,
     /// Vertices carry a separate secondary colour.
     pub separate_specular: bool,
     /// Perspective-correct interpolation.
@@ -120,10 +126,28 @@ const STRIPE_SHIFT: u32 = 4;
 /// Fewest estimated pixels for which a draw is worth spreading over threads.
 const PARALLEL_MIN_PIXELS: i64 = 1 << 15;
 
-/// Smallest resolvable depth difference of the 24-bit buffer (the `r` of GL 1.5 section 3.5.5).
-const DEPTH_MRD: f32 = 1.0 / 16_777_215.0;
-
 impl DrawState {
+    /// Whether Mesa's draw module, not llvmpipe, applies polygon offset (and two-sided
+    /// colour) for this state: when llvmpipe hands it the rasterizer features it needs a
+    /// pipeline for (`llvmpipe_create_rasterizer_state`: unfilled modes, after the
+    /// state tracker's culled-face simplification, smooth points and lines, stipples).
+    pub fn draw_offsets(&self) -> bool {
+        self.unfilled() || self.pipeline_features || self.polygon_stipple
+    }
+
+    /// Whether a face is drawn unfilled, after Mesa's state tracker gave a culled face
+    /// the other face's mode (`st_update_rasterizer`).
+    pub fn unfilled(&self) -> bool {
+        let mut fill = self.fill;
+        if self.cull[0] {
+            fill[0] = fill[1];
+        }
+        if self.cull[1] {
+            fill[1] = fill[0];
+        }
+        fill != [FillMode::Fill; 2]
+    }
+
     /// Perspective division and the viewport transform (GL 1.5 section 2.11), computed
     /// twice, as Mesa llvmpipe computes them for each use (measured): triangles see
     /// `ndc * scale + translate` rounded after the multiply; lines see one fused
@@ -226,7 +250,7 @@ fn run<D: DepthTest, B: Blend + Send>(
     mode: GLenum,
     verts: &[Vertex],
 ) {
-    let prims = assemble(mode, verts.len(), ds.quad_split(mode, verts));
+    let prims = assemble(mode, verts.len(), ds.path(mode, verts));
     let threads = ds.threads.max(1);
     let parallel = threads > 1
         && prims.points.is_empty()
@@ -363,10 +387,12 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
             edges.clear();
             edges.extend_from_slice(&t.edges);
             clip_polygon(planes, mask, &mut poly, &mut edges);
+            // Mesa's clipper emits the clipped polygon as the fan v(i) v(i+1) v0
+            // (`emit_poly` in `draw_pipe_clip.c`, last-vertex convention).
             for i in 1..poly.len().saturating_sub(1) {
-                let fan = [&poly[0], &poly[i], &poly[i + 1]];
+                let fan = [&poly[i], &poly[i + 1], &poly[0]];
                 let n = poly.len();
-                let e = [i == 1 && edges[0], edges[i], i == n - 2 && edges[n - 1]];
+                let e = [edges[i], i == n - 2 && edges[n - 1], i == 1 && edges[0]];
                 self.triangle(fan, e, provoking);
             }
         }
@@ -422,7 +448,7 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
         let color_face = if ds.two_side { face } else { 0 };
         let fill = ds.fill[face];
         let cov = if fill == FillMode::Fill {
-            let Some(cov) = coverage(fixed, area, ds.rect) else {
+            let Some(cov) = coverage(fixed, area, ds.rect, ds.fb_height as i64 - 1) else {
                 return;
             };
             if !self.owns_any(cov.y0, cov.y1) {
@@ -432,24 +458,52 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
         } else {
             None
         };
-        let Some(basis) = PlaneBasis::new(win.map(|w| [w.pos[0], w.pos[1]])) else {
-            return;
-        };
-        let mut z = basis.plane(win.map(|w| w.pos[2]));
         let offset_index = match fill {
             FillMode::Fill => 0,
             FillMode::Line => 1,
             FillMode::Point => 2,
         };
-        let z_offset = match ds.offset[offset_index] {
-            Some((factor, units)) => factor * z.dx.abs().max(z.dy.abs()) + units * DEPTH_MRD,
-            None => 0.0,
+        let mut win = win;
+        // Polygon offset (GL 1.5 section 3.5.5), where Mesa computes it: in the draw
+        // module's offset stage, per vertex, when it runs the pipeline for the state
+        // (`draw_pipe_offset.c`), otherwise in llvmpipe's triangle setup, per fragment.
+        let mut z_bias = 0.0;
+        let mut z_offset = 0.0;
+        if let Some((factor, units)) = ds.offset[offset_index] {
+            if ds.draw_offsets() {
+                z_offset =
+                    setup::draw_offset(&win.map(|w| [w.pos[0], w.y_down, w.pos[2]]), factor, units);
+                for w in &mut win {
+                    w.pos[2] = setup::saturate(w.pos[2] + z_offset);
+                }
+            } else if fill == FillMode::Fill {
+                let o = setup_order(area).map(|i| [win[i].pos[0], win[i].y_down, win[i].pos[2]]);
+                z_bias = setup::setup_offset(&o, factor, units);
+            }
+        }
+        // Filled triangles are set up in llvmpipe's vertex order and y-down frame
+        // (the plane arithmetic in `setup`).
+        let order = setup_order(area);
+        let stri = order.map(|i| tri[i]);
+        let swin = order.map(|i| win[i]);
+        let Some(basis) = PlaneBasis::new(swin.map(|w| [w.pos[0], w.y_down])) else {
+            return;
+        };
+        let mut z = basis.plane(swin.map(|w| w.pos[2]));
+        z.bias = z_bias;
+        let emitted = tri;
+        let (tri, win) = (stri, swin);
+        let offset_z = |z: f32| {
+            if ds.offset[offset_index].is_some() {
+                setup::saturate(z + z_offset)
+            } else {
+                z
+            }
         };
         let flat = (ds.shading == Shading::Flat)
             .then(|| color_of(provoking, color_face, ds.separate_specular));
         match fill {
             FillMode::Fill => {
-                z.a0 += z_offset;
                 let Some(cov) = cov else { return };
                 if ds.profile == Profile::Fast
                     && ds.shading != Shading::Phong
@@ -498,7 +552,7 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                             [s[0], s[1], s[2], 0.0]
                         }));
                         if ds.profile == Profile::Reference && !ds.separate_specular {
-                            let p64 = win.map(|w| [f64::from(w.pos[0]), f64::from(w.pos[1])]);
+                            let p64 = win.map(|w| [f64::from(w.pos[0]), f64::from(w.y_down)]);
                             let iw = tri.map(|v| 1.0 / f64::from(v.clip[3]));
                             let inv_w = Plane64::through(p64, iw);
                             let color = cols.map(|a| {
@@ -582,11 +636,11 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                     if !edges[i] {
                         continue;
                     }
-                    let (a, b) = (tri[i], tri[(i + 1) % 3]);
+                    let (a, b) = (emitted[i], emitted[(i + 1) % 3]);
                     let mut wa = ds.window(a, color_face);
                     let mut wb = ds.window(b, color_face);
-                    wa.pos[2] += z_offset;
-                    wb.pos[2] += z_offset;
+                    wa.pos[2] = offset_z(wa.pos[2]);
+                    wb.pos[2] = offset_z(wb.pos[2]);
                     if let Dest::Whole(fb) = &mut self.dest {
                         draw_line::<D, B>(
                             fb,
@@ -606,8 +660,8 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                     if !edge {
                         continue;
                     }
-                    let mut w = ds.window(tri[i], color_face);
-                    w.pos[2] += z_offset;
+                    let mut w = ds.window(emitted[i], color_face);
+                    w.pos[2] = offset_z(w.pos[2]);
                     if let Some(c) = flat {
                         w.color = c;
                     }

@@ -48,29 +48,25 @@ pub trait Shader {
     }
 }
 
-/// A plane evaluated along one row: `(a0 + dx x) + dy y` with `dy y` fixed, in the
-/// operation order of [`Plane::at`].
+/// A plane evaluated along one row `y` (of the plane's y-down frame), exactly as
+/// [`Plane::at`].
 #[derive(Clone, Copy)]
 pub(crate) struct RowPlane {
-    a0: f32,
+    p: Plane,
     pub(crate) dx: f32,
-    dyy: f32,
+    y: f32,
 }
 
 impl RowPlane {
-    /// The plane `p` on row `y`.
+    /// The plane `p` on row `y` (down from the top, `Coverage::plane_y`).
     #[inline(always)]
     pub(crate) fn new(p: &Plane, y: f32) -> RowPlane {
-        RowPlane {
-            a0: p.a0,
-            dx: p.dx,
-            dyy: p.dy * y,
-        }
+        RowPlane { p: *p, dx: p.dx, y }
     }
     /// The value at column `x`.
     #[inline(always)]
     fn at(&self, x: f32) -> f32 {
-        self.a0 + self.dx * x + self.dyy
+        self.p.at(x, self.y)
     }
     /// The 24-bit depth at pixel `x` of the row (the plane being a depth plane).
     #[inline(always)]
@@ -185,11 +181,14 @@ impl Perspective {
     /// which packing clamps away), and `1 / w` with a non-zero `a0` is `a0` exactly.
     #[inline]
     pub fn constant(&self) -> Option<[f32; 4]> {
-        if self.inv_w.a0 == 0.0 || !self.inv_w.is_flat() || !self.color.iter().all(Plane::is_flat) {
+        if self.inv_w.flat_value() == 0.0
+            || !self.inv_w.is_flat()
+            || !self.color.iter().all(Plane::is_flat)
+        {
             return None;
         }
-        let w = 1.0 / self.inv_w.a0;
-        Some(self.color.map(|p| p.a0 * w))
+        let w = 1.0 / self.inv_w.flat_value();
+        Some(self.color.map(|p| p.flat_value() * w))
     }
 }
 
@@ -201,7 +200,7 @@ impl Affine {
         self.0
             .iter()
             .all(Plane::is_flat)
-            .then(|| self.0.map(|p| p.a0))
+            .then(|| self.0.map(|p| p.flat_value()))
     }
 }
 
@@ -647,7 +646,7 @@ fn fill_small<S: Shader, D: DepthTest, B: Blend>(
     // A depth plane with zero gradients gives every pixel `depth_to_fixed(a0)` (`dx x`
     // and `dy y` are signed zeros, which only the clamp in `depth_to_fixed` can see), and
     // a uniform shader one packed colour: both are then found once per triangle.
-    let z_const = (D::ENABLED && z.is_flat()).then(|| depth_to_fixed(z.a0));
+    let z_const = (D::ENABLED && z.is_flat()).then(|| depth_to_fixed(z.flat_value()));
     let c_uniform = shader.uniform();
     let mut left = [
         e0.at(cov.x0, cov.y0),
@@ -669,7 +668,7 @@ fn fill_small<S: Shader, D: DepthTest, B: Blend>(
         let Some((color, depth)) = rows.span(y, lo as usize, n) else {
             continue;
         };
-        let fy = y as f32;
+        let fy = cov.plane_y(y);
         let zr = RowPlane::new(z, fy);
         scalar_span::<S, D, B>(
             target, &zr, z_const, shader, c_uniform, lo, fy, depth, color,
@@ -823,7 +822,7 @@ fn fill_rows<S: Shader, D: DepthTest, B: Blend>(
         if lo > hi || lo < 0 {
             continue;
         }
-        let fy = y as f32;
+        let fy = cov.plane_y(y);
         let zr = RowPlane::new(z, fy);
         let mut x = lo;
         while x <= hi {
@@ -868,7 +867,7 @@ mod span_tests {
             if area == 0 {
                 continue;
             }
-            let Some(cov) = coverage(p, area, [0, 0, 256, 256]) else {
+            let Some(cov) = coverage(p, area, [0, 0, 256, 256], 255) else {
                 continue;
             };
             for y in cov.y0..=cov.y1 {

@@ -91,28 +91,92 @@ impl Edge {
     }
 }
 
-/// An attribute plane `a(x, y) = a0 + dx x + dy y` over pixel indices (centres included).
+// The plane arithmetic. Everything that turns vertex values into per-pixel values of a
+// filled triangle is here, in llvmpipe's operations and order (Mesa 22.3), so that the
+// exact profile gives llvmpipe's bytes at every window size:
+//
+// 1. Frame and vertex order. llvmpipe sets triangles up in its y-down framebuffer frame
+//    (window y measured down from the top edge, `DrawState::tri_window`), on the three
+//    vertices in the order `lp_setup_vbuf.c` emits them (`primitive::assemble`); a
+//    triangle whose fixed-point area is negative in that frame has its first two vertices
+//    swapped (`triangle_both`/`triangle_cw` in `lp_setup_tri.c`, last-vertex
+//    convention), see [`setup_order`].
+// 2. Coefficients (`lp_state_setup.c`, `init_args` and `calc_coef4`, single precision,
+//    no fused operations: the JIT code uses plain fmul/fsub, which LLVM does not
+//    contract): with v0 relative to the pixel-centre grid `x0 = x_0 - 0.5`,
+//    `y0 = y_0 - 0.5`, the differences `dx01 = x_0 - x_1`, `dy01`, `dx20 = x_2 - x_0`,
+//    `dy20`, `ooa = 1 / (dx01 dy20 - dy01 dx20)` and the differences pre-multiplied by
+//    it, each attribute's `da01 = a_0 - a_1`, `da20 = a_2 - a_0` give
+//    `dadx = da01 (dy20 ooa) - da20 (dy01 ooa)`,
+//    `dady = da20 (dx01 ooa) - da01 (dx20 ooa)` and
+//    `a0 = a_0 - (dadx x0 + dady y0)`, the value at pixel (0, 0) of the frame.
+// 3. Per pixel (`lp_bld_interp.c`, `attribs_update_simple`): at the integer pixel
+//    indices (x, y) of the frame, `a = fma(dady, y, fma(dadx, x, a0))` — two
+//    `llvm.fmuladd`, fused on every x86-64 CPU with FMA (all since 2013, and the machines
+//    this is measured on) — then, for perspective-correct attributes (every smooth
+//    colour: llvmpipe interpolates colours perspective-correctly), `a * (1 / w)` with
+//    `w` the same evaluation of the `1/w` plane. Depth adds the polygon offset after the
+//    evaluation (`Plane::bias`). The block origins of llvmpipe's 4x4 stamps do not enter:
+//    the pixel index is block origin plus offset, an exact integer.
+
+/// `a * b + c` rounded once, as llvmpipe's `llvm.fmuladd` on an FMA CPU (plane step 3).
+/// Computed without the FMA instruction (baseline x86-64 has none): the product of two
+/// floats is exact in double precision, the sum is rounded to double with the
+/// round-to-odd correction (`two_sum` error term), after which rounding to single
+/// precision is the correctly rounded fused result (double has more than 2 x 24 + 2
+/// bits).
+#[inline(always)]
+pub fn fmadd(a: f32, b: f32, c: f32) -> f32 {
+    let p = f64::from(a) * f64::from(b);
+    let c = f64::from(c);
+    let s = p + c;
+    let bb = s - p;
+    let err = (p - (s - bb)) + (c - bb);
+    let bits = s.to_bits();
+    // Round to odd: an inexact even result moves to its odd neighbour toward the exact
+    // value (for finite sums only; `err` is NaN for infinite ones).
+    let odd = if s.is_finite() && err != 0.0 && bits & 1 == 0 {
+        if (err > 0.0) == (s > 0.0) {
+            bits + 1
+        } else {
+            bits - 1
+        }
+    } else {
+        bits
+    };
+    f64::from_bits(odd) as f32
+}
+
+/// An attribute plane over the pixel indices of llvmpipe's y-down frame (plane step 3):
+/// `a(x, y) = fma(dy, y, fma(dx, x, a0)) + bias`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Plane {
-    /// Value at pixel (0, 0).
+    /// Value at pixel (0, 0) of the frame.
     pub a0: f32,
     /// Gradient in x.
     pub dx: f32,
-    /// Gradient in y.
+    /// Gradient in y (downward).
     pub dy: f32,
+    /// Added after the evaluation: the polygon offset of a depth plane, 0 otherwise.
+    pub bias: f32,
 }
 
 impl Plane {
-    /// The value at pixel `(x, y)`.
+    /// The value at pixel `(x, y)` (y counted down from the top row).
     #[inline(always)]
     pub fn at(&self, x: f32, y: f32) -> f32 {
-        self.a0 + self.dx * x + self.dy * y
+        fmadd(self.dy, y, fmadd(self.dx, x, self.a0)) + self.bias
     }
     /// Whether both gradients are zero: then, for finite pixel coordinates, `at` gives
-    /// `a0` everywhere (up to the sign of a zero `a0`).
+    /// [`Plane::flat_value`] everywhere (up to the sign of a zero).
     #[inline(always)]
     pub fn is_flat(&self) -> bool {
         self.dx == 0.0 && self.dy == 0.0
+    }
+    /// The value of a flat plane.
+    #[inline(always)]
+    pub fn flat_value(&self) -> f32 {
+        self.a0 + self.bias
     }
     /// A constant.
     pub fn constant(v: f32) -> Plane {
@@ -120,25 +184,89 @@ impl Plane {
             a0: v,
             dx: 0.0,
             dy: 0.0,
+            bias: 0.0,
         }
     }
 }
 
-/// The float geometry shared by every plane of one triangle.
+/// Polygon offset's minimum resolvable difference as Mesa applies it for a 24-bit depth
+/// buffer: twice `1 / (2^24 - 1)` (`util_get_depth_format_mrd` times 2 in
+/// `lp_state_setup.c` and `draw_pipe_offset.c`), in double precision, then rounded to
+/// single.
+fn offset_units(units: f32) -> f32 {
+    (f64::from(units) * (1.0 / 16_777_215.0) * 2.0) as f32
+}
+
+/// Clamps to [0, 1] (Mesa's `SATURATE`).
+#[inline]
+pub fn saturate(z: f32) -> f32 {
+    z.clamp(0.0, 1.0)
+}
+
+/// The polygon offset (GL 1.5 section 3.5.5) llvmpipe's triangle setup adds to every
+/// fragment's depth (`lp_do_offset_tri`): `p` are the window positions (x, y down, z)
+/// in setup order.
+pub fn setup_offset(p: &[[f32; 3]; 3], factor: f32, units: f32) -> f32 {
+    let d01 = [p[0][0] - p[1][0], p[0][1] - p[1][1], p[0][2] - p[1][2]];
+    let d20 = [p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]];
+    let ooa = 1.0 / (d01[0] * d20[1] - d01[1] * d20[0]);
+    let res1 = d20[2] * d01[1] - d20[1] * d01[2];
+    let res2 = d20[0] * d01[2] - d20[2] * d01[0];
+    let dzdx = (res1 * ooa).abs();
+    let dzdy = (res2 * ooa).abs();
+    // An unordered comparison picks dzdx.
+    let max = if dzdx > dzdy || dzdx.is_nan() || dzdy.is_nan() {
+        dzdx
+    } else {
+        dzdy
+    };
+    offset_units(units) + max * factor
+}
+
+/// The polygon offset Mesa's draw module adds to each vertex's depth when its pipeline
+/// applies it (`do_offset_tri` in `draw_pipe_offset.c`): `p` are the window positions
+/// (x, y down, z) in the order the pipeline has them.
+pub fn draw_offset(p: &[[f32; 3]; 3], factor: f32, units: f32) -> f32 {
+    let e = [p[0][0] - p[2][0], p[0][1] - p[2][1], p[0][2] - p[2][2]];
+    let f = [p[1][0] - p[2][0], p[1][1] - p[2][1], p[1][2] - p[2][2]];
+    let det = e[0] * f[1] - e[1] * f[0];
+    let inv_det = 1.0 / det;
+    let a = e[1] * f[2] - e[2] * f[1];
+    let b = e[2] * f[0] - e[0] * f[2];
+    let dzdx = (a * inv_det).abs();
+    let dzdy = (b * inv_det).abs();
+    let max = if dzdx > dzdy { dzdx } else { dzdy };
+    offset_units(units) + max * factor
+}
+
+/// The order in which llvmpipe's setup takes the vertices of a triangle emitted as
+/// 0, 1, 2 whose fixed-point doubled area in GL window coordinates (y up) is `area`
+/// (plane step 1): positive there is negative in the y-down frame, and llvmpipe swaps
+/// the first two vertices.
+#[inline]
+pub fn setup_order(area: i64) -> [usize; 3] {
+    if area > 0 {
+        [1, 0, 2]
+    } else {
+        [0, 1, 2]
+    }
+}
+
+/// The float geometry shared by every plane of one triangle (plane step 2).
 #[derive(Clone, Copy, Debug)]
 pub struct PlaneBasis {
     /// Vertex 0 relative to the pixel-centre grid.
     x0: f32,
     y0: f32,
-    dx01: f32,
-    dy01: f32,
-    dx20: f32,
-    dy20: f32,
-    inv_area: f32,
+    dx01_ooa: f32,
+    dy01_ooa: f32,
+    dx20_ooa: f32,
+    dy20_ooa: f32,
 }
 
 impl PlaneBasis {
-    /// From window positions (x, y) of the three vertices; `None` for zero or non-finite area.
+    /// From the positions (x, y down) of the three vertices in setup order; `None` for
+    /// a zero or non-finite area.
     pub fn new(p: [[f32; 2]; 3]) -> Option<PlaneBasis> {
         let x0 = p[0][0] - PIXEL_CENTER;
         let y0 = p[0][1] - PIXEL_CENTER;
@@ -146,28 +274,32 @@ impl PlaneBasis {
         let dy01 = p[0][1] - p[1][1];
         let dx20 = p[2][0] - p[0][0];
         let dy20 = p[2][1] - p[0][1];
-        let area = dx01 * dy20 - dx20 * dy01;
-        let inv_area = 1.0 / area;
-        (area != 0.0 && inv_area.is_finite()).then_some(PlaneBasis {
+        let area = dx01 * dy20 - dy01 * dx20;
+        let ooa = 1.0 / area;
+        (area != 0.0 && ooa.is_finite()).then_some(PlaneBasis {
             x0,
             y0,
-            dx01,
-            dy01,
-            dx20,
-            dy20,
-            inv_area,
+            dx01_ooa: dx01 * ooa,
+            dy01_ooa: dy01 * ooa,
+            dx20_ooa: dx20 * ooa,
+            dy20_ooa: dy20 * ooa,
         })
     }
 
-    /// The plane through values `a` at the three vertices.
+    /// The plane through values `a` at the three vertices (setup order).
     #[inline]
     pub fn plane(&self, a: [f32; 3]) -> Plane {
         let da01 = a[0] - a[1];
         let da20 = a[2] - a[0];
-        let dx = (da01 * self.dy20 - self.dy01 * da20) * self.inv_area;
-        let dy = (self.dx01 * da20 - da01 * self.dx20) * self.inv_area;
+        let dx = da01 * self.dy20_ooa - da20 * self.dy01_ooa;
+        let dy = da20 * self.dx01_ooa - da01 * self.dx20_ooa;
         let a0 = a[0] - (dx * self.x0 + dy * self.y0);
-        Plane { a0, dx, dy }
+        Plane {
+            a0,
+            dx,
+            dy,
+            bias: 0.0,
+        }
     }
 }
 
@@ -184,6 +316,17 @@ pub struct Coverage {
     pub x1: i64,
     /// Inclusive.
     pub y1: i64,
+    /// Framebuffer height - 1: row `y` (up) is row `flip - y` of llvmpipe's y-down frame,
+    /// where the planes are evaluated.
+    pub flip: i64,
+}
+
+impl Coverage {
+    /// Row `y` (GL window coordinates) as the y of plane evaluation (down from the top).
+    #[inline(always)]
+    pub fn plane_y(&self, y: i64) -> f32 {
+        (self.flip - y) as f32
+    }
 }
 
 /// The signed doubled area in fixed point (> 0: counter-clockwise in window coordinates).
@@ -193,7 +336,7 @@ pub fn fixed_area(p: &[(i64, i64); 3]) -> i64 {
 
 /// Sets up coverage for fixed-point vertices `p` with area `area` (non-zero), limited to
 /// the pixel rectangle `rect` = [x0, y0, x1, y1) . `None` when no pixel can be covered.
-pub fn coverage(p: [(i64, i64); 3], area: i64, rect: [i64; 4]) -> Option<Coverage> {
+pub fn coverage(p: [(i64, i64); 3], area: i64, rect: [i64; 4], flip: i64) -> Option<Coverage> {
     let p = if area > 0 { p } else { [p[0], p[2], p[1]] };
     let edges = [
         Edge::new(p[0], p[1]),
@@ -217,6 +360,7 @@ pub fn coverage(p: [(i64, i64); 3], area: i64, rect: [i64; 4]) -> Option<Coverag
         y0,
         x1,
         y1,
+        flip,
     })
 }
 
@@ -231,7 +375,7 @@ mod tests {
         if a == 0 {
             return out;
         }
-        if let Some(c) = coverage(f, a, [0, 0, 16, 16]) {
+        if let Some(c) = coverage(f, a, [0, 0, 16, 16], 15) {
             for y in c.y0..=c.y1 {
                 for x in c.x0..=c.x1 {
                     if c.edges.iter().all(|e| e.at(x, y) >= 0) {
@@ -306,6 +450,43 @@ mod tests {
             );
             assert_eq!(got as i64, want as i64, "{v}");
         }
+    }
+
+    #[test]
+    fn fmadd_rounds_once() {
+        // (1 + 2^-23)^2 = 1 + 2^-22 + 2^-46: unfused, the product loses the 2^-46.
+        let a = 1.0 + f32::EPSILON;
+        assert_eq!(a * a - (1.0 + 2.0 * f32::EPSILON), 0.0);
+        assert_eq!(fmadd(a, a, -(1.0 + 2.0 * f32::EPSILON)), 2f32.powi(-46));
+        // Against the correctly rounded library fma on values that stress double
+        // rounding: sums landing near halfway points of single precision, cancellation,
+        // tiny addends.
+        let mut seed = 11u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            seed
+        };
+        for i in 0..300_000 {
+            let r = next();
+            let f = |k: u32| f32::from_bits(((r >> k) as u32 & 0x03ff_ffff) | 0x3c00_0000);
+            let (a, b) = (f(0), f(20));
+            let p = a * b;
+            let c = match i % 4 {
+                0 => -p,
+                1 => f32::from_bits(((r >> 40) as u32 & 0x007f_ffff) | 0x2000_0000),
+                2 => -p + p * f32::EPSILON * 0.5,
+                _ => f(38) * if r & 1 == 0 { 1.0 } else { -1.0 },
+            };
+            assert_eq!(
+                fmadd(a, b, c).to_bits(),
+                a.mul_add(b, c).to_bits(),
+                "{a} {b} {c}"
+            );
+        }
+        assert!(fmadd(f32::INFINITY, 1.0, 0.0).is_infinite());
+        assert!(fmadd(f32::NAN, 1.0, 0.0).is_nan());
     }
 
     #[test]

@@ -18,4 +18,5 @@ pub mod compare;
 pub mod conformance;
 pub mod corpus;
 pub mod demos;
+pub mod diff;
 pub mod report;

@@ -33,6 +33,8 @@ enum Command {
     Demos(demos::DemoArgs),
     /// Time minigl against Mesa on fixed workloads; speed and error per renderer.
     Bench(bench::BenchArgs),
+    /// Differential testing: random call streams through minigl and Mesa, failures shrunk.
+    Diff(minigl_cli::diff::DiffArgs),
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -100,6 +102,7 @@ fn main() -> ExitCode {
         Some(Command::Conformance(a)) => run_conformance(&a),
         Some(Command::GenCorpus(a)) => run_gen_corpus(&a),
         Some(Command::Bench(a)) => bench::run_bench(&a),
+        Some(Command::Diff(a)) => minigl_cli::diff::run_command(&a),
     };
     match result {
         Ok(code) => code,

@@ -54,6 +54,7 @@ pub use error::MesaError;
 
 use glfns::GlFns;
 use minigl::gl::types::*;
+use minigl::gl::{GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT};
 use minigl::Gl;
 use std::cell::Cell;
 use std::ffi::{c_void, CStr};
@@ -368,6 +369,13 @@ impl MesaContext {
             }
         }
         ctx.out_min = longest;
+        // Start from the `.glt` format's initial buffers, colour all 0 and depth 1.0,
+        // as minigl does: an EGL pbuffer's contents are undefined until drawn (EGL 1.5
+        // section 3.5.2) and llvmpipe leaves them so. With the initial clear colour
+        // (0, 0, 0, 0) and clear depth 1.0 of a new context, one clear gives exactly
+        // these buffers and changes no GL state.
+        ctx.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        ctx.status()?;
         Ok(ctx)
     }
 

@@ -28,6 +28,44 @@ fn cleared_framebuffer_has_the_clear_colour() {
     }
 }
 
+/// The `.glt` format's initial buffers (colour 0, depth 1.0) without any glClear, on
+/// both backends and (through EGL, as OSMesa has one driver per process) both drivers:
+/// a stream that depth-tests without clearing draws.
+#[test]
+fn new_contexts_start_from_colour_zero_and_depth_one() {
+    for backend in BACKENDS {
+        let drivers: &[Driver] = match backend {
+            Backend::Egl => &[Driver::Llvmpipe, Driver::Softpipe],
+            Backend::OsMesa => &[Driver::Llvmpipe],
+        };
+        for &driver in drivers {
+            let Some(mut gl) = context(opts(backend, driver, 9, 6)) else {
+                return;
+            };
+            assert!(
+                gl.read_color().iter().all(|b| *b == 0),
+                "{backend:?} {driver:?}"
+            );
+            assert!(
+                gl.read_depth().iter().all(|d| *d == 0xFF_FFFF),
+                "{backend:?} {driver:?}"
+            );
+            gl.enable(GL_DEPTH_TEST);
+            gl.color3f(1.0, 0.0, 0.0);
+            gl.begin(GL_TRIANGLES);
+            gl.vertex3f(-1.0, -1.0, 0.5);
+            gl.vertex3f(3.0, -1.0, 0.5);
+            gl.vertex3f(-1.0, 3.0, 0.5);
+            gl.end();
+            assert!(
+                gl.read_color().chunks(4).all(|p| p == [255, 0, 0, 255]),
+                "{backend:?} {driver:?}: a depth-tested triangle over depth 1.0 draws"
+            );
+            assert_eq!(gl.get_error(), GL_NO_ERROR);
+        }
+    }
+}
+
 #[test]
 fn version_and_renderer_name_a_compatibility_llvmpipe_context() {
     for backend in BACKENDS {
