@@ -101,6 +101,10 @@ pub struct Context {
     /// Rendering profile and rasterizer threads (`crate::profile`).
     pub(crate) profile: crate::profile::Profile,
     pub(crate) threads: usize,
+    /// A colour call since the last state change: Mesa's vertices then carry a colour
+    /// attribute, which decides whether flat shading leaves llvmpipe a constant
+    /// fragment input (`primitive::Path`).
+    pub(crate) color_in_batch: bool,
 }
 
 /// Most vertices one `glBegin`/`glEnd` may hold (about 1.2 GiB of vertex data);
@@ -128,6 +132,7 @@ impl Context {
             unmodelled_caps: Vec::new(),
             profile: crate::profile::Profile::Exact,
             threads: 1,
+            color_in_batch: false,
         })
     }
 
@@ -200,6 +205,9 @@ impl Context {
     /// Marks derived per-vertex state stale after a state change.
     pub(crate) fn invalidate(&mut self) {
         self.vertex_setup = None;
+        // A state change ends Mesa's batch of vertices (`vbo_exec_FlushVertices`
+        // resets its vertex format).
+        self.color_in_batch = false;
     }
 
     pub(crate) fn begin_impl(&mut self, mode: GLenum) {

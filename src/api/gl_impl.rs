@@ -30,6 +30,7 @@ fn mat_f64(m: &[f64; 16]) -> Mat4 {
 impl Context {
     fn color_impl(&mut self, c: [f32; 4]) {
         self.state.color = c;
+        self.color_in_batch = true;
         if self.state.lighting.color_material {
             self.apply_color_material();
         }

@@ -124,6 +124,10 @@ impl Context {
             offset: [offset(2), offset(1), offset(0)],
             shading,
             two_side: lit && st.lighting.two_side,
+            // The colour varies per vertex when lighting computes it or the vertices carry
+            // a colour attribute; otherwise Mesa's linker folds the uniform colour into
+            // the fragment shader, which then has no flat input.
+            flat_inputs: shading == Shading::Flat && (lit || self.color_in_batch),
             // Neither smooth points and lines nor stipples are modelled yet.
             pipeline_features: false,
             polygon_stipple: false,

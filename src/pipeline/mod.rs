@@ -93,6 +93,9 @@ pub struct DrawState {
     /// (smooth points or lines, line or polygon stipple), which then also takes over
     /// two-sided colour and polygon offset (`DrawState::triangles_need_pipeline`).
     pub pipeline_features: bool,
+    /// Flat shading of a colour that varies per vertex: llvmpipe's fragment shader then
+    /// has a constant-interpolated input (`primitive::Path::Direct`).
+    pub flat_inputs: bool,
     /// `GL_POLYGON_STIPPLE` enabled (Mesa's draw module applies it in its pipeline).
     pub polygon_stipple: bool,
     /// Vertices carry a separate secondary colour.

@@ -15,7 +15,10 @@
 //!   p0 p1 p2 + p0 p2 p3 when no fragment input is flat (it tries the pair as a
 //!   rectangle, `rect()`, which without the linear rasterizer falls back to these two
 //!   triangles), but p0 p1 p3 + p1 p2 p3 when one is (`uses_constant_interp`: flat
-//!   shading); `GL_QUAD_STRIP` v0 v1 v3 + v2 v0 v3; `GL_POLYGON` v(i) v(i+1) v0.
+//!   shading of a colour that varies per vertex — lit, or given per vertex; a colour
+//!   that is the same uniform for every vertex is folded into the fragment shader by
+//!   Mesa's varying optimization, which leaves no flat input, measured);
+//!   `GL_QUAD_STRIP` v0 v1 v3 + v2 v0 v3; `GL_POLYGON` v(i) v(i+1) v0.
 //! - **Pipeline**: Mesa's primitive pipeline (clipping, unfilled modes, ...) decomposes
 //!   the primitive first (`draw_decompose_tmp.h`, last-vertex convention): `GL_QUADS`
 //!   p0 p1 p3 + p1 p2 p3, `GL_QUAD_STRIP` v2 v0 v3 + v0 v1 v3, `GL_POLYGON` as above.
@@ -110,7 +113,7 @@ impl super::DrawState {
             Path::Pipeline
         } else {
             Path::Direct {
-                flat: self.shading == super::Shading::Flat,
+                flat: self.flat_inputs,
             }
         }
     }

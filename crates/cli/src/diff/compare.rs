@@ -15,6 +15,10 @@ pub struct Outcome {
     pub why: Vec<String>,
     /// Differing pixels (0 when identical).
     pub differing: usize,
+    /// Largest per-pixel |Δ|.
+    pub max_delta: u8,
+    /// Whether query results differ.
+    pub queries_differ: bool,
     /// minigl's render.
     pub ours: Rendered,
     /// Mesa's render.
@@ -90,8 +94,24 @@ pub fn judge(stream: &glt::Stream, class: Class, ours: Rendered, mesa: Rendered)
         passed: why.is_empty(),
         why,
         differing: c.metrics.differing,
+        max_delta: c.metrics.max_delta,
+        queries_differ: ours.queries != mesa.queries,
         ours,
         mesa,
+    }
+}
+
+impl Outcome {
+    /// The kind of failure, which shrinking keeps: rounding (|Δ| up to 2), a colour
+    /// difference (up to 32), a large one (coverage, wrong colour), or queries alone.
+    pub fn kind(&self) -> u8 {
+        match self.max_delta {
+            0 if self.queries_differ => 4,
+            0 => 0,
+            1..=2 => 1,
+            3..=32 => 2,
+            _ => 3,
+        }
     }
 }
 

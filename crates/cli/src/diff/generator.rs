@@ -11,10 +11,17 @@
 //! (the README's "Where minigl deliberately differs") are avoided by construction,
 //! each at the place it arises, with the reason: `glColorMaterial(GL_BACK)` alone,
 //! `GL_NORMALIZE` of normals beyond 1e±20, subnormal and near-overflow coordinates,
+//! user clip planes under a singular projection (Mesa clips in clip coordinates through
+//! the inverse projection), `glMaterial` inside `glBegin` of a connected primitive (Mesa
+//! splits the primitive where the vertex format grows),
 //! viewports beyond ±32768, integer queries of matrices, offset enables for modes not
 //! drawn (Mesa offsets filled polygons when only `GL_POLYGON_OFFSET_LINE`/`POINT` is
-//! enabled), and nine-vertex `GL_TRIANGLES` draws (llvmpipe drops the first two
-//! triangles when the last one's vertices share one window y, `lp_setup_analyse_triangles`).
+//! enabled), nine-vertex `GL_TRIANGLES` draws (llvmpipe drops the first two
+//! triangles when the last one's vertices share one window y, `lp_setup_analyse_triangles`),
+//! and three- and four-component colours in one stream (Mesa's vbo module gives a batch
+//! of vertices the colour size of its last colour call, `vbo_exec_fixup_vertex`, so a
+//! `glColor3` after a `glColor4` gives every vertex of the batch alpha 1; GL 1.5 section
+//! 2.7 keeps each vertex's alpha).
 
 use super::features::{Feature, Features};
 use std::fmt::Write as _;
@@ -134,6 +141,10 @@ pub struct Gen {
     flat: bool,
     /// Vertices of the GL_TRIANGLES draws since the last flush (nine-vertex quirk).
     tri_run: usize,
+    /// This stream's colours have four components (module documentation).
+    rgba: bool,
+    /// The projection matrix is singular.
+    singular_projection: bool,
 }
 
 /// Modes of `glBegin`, with their feature.
@@ -209,7 +220,10 @@ pub fn generate(seed: u64, size: SizeChoice) -> Generated {
         offset_fill: false,
         flat: false,
         tri_run: 0,
+        rgba: false,
+        singular_projection: false,
     };
+    g.rgba = g.rng.chance(0.5);
     if size != DEFAULT_SIZE {
         g.features.add(Feature::WindowSize);
     }
@@ -393,6 +407,7 @@ impl Gen {
             };
         } else if r < 77 {
             self.use_(Feature::LoadMatrixDegenerate);
+            self.singular_projection = true;
             let mut m = [0.0; 16];
             m[0] = 1.0;
             m[5] = 1.0;
@@ -577,7 +592,10 @@ impl Gen {
     }
 
     fn clip_part(&mut self) {
-        if self.rng.chance(0.15) {
+        // Not with a singular projection: Mesa clips against the planes carried into
+        // clip coordinates by the inverse projection, which does not exist there;
+        // GL 1.5 section 2.12 clips in eye coordinates.
+        if !self.singular_projection && self.rng.chance(0.15) {
             self.use_(Feature::ClipPlane);
             for i in 0..self.rng.int(1, 3) {
                 let p = format!(
@@ -903,7 +921,14 @@ impl Gen {
                 let nrm = self.normal();
                 self.line(nrm);
             }
-            if self.lighting && self.rng.chance(0.04) {
+            // glMaterial inside glBegin only for independent primitives: its first use
+            // in a batch changes Mesa's vertex format, which splits the primitive
+            // (`vbo_exec_wrap_upgrade_vertex`); a split strip, fan, loop or polygon
+            // loses its joins there, where GL 1.5 section 2.6.3 leaves the primitive whole.
+            if self.lighting
+                && matches!(mode, "GL_POINTS" | "GL_LINES" | "GL_TRIANGLES")
+                && self.rng.chance(0.08)
+            {
                 self.material(true);
             }
             let (p, _) = self.position(spread);
@@ -913,7 +938,8 @@ impl Gen {
     }
 
     fn color_call(&mut self) -> String {
-        match self.rng.below(4) {
+        let kind = 2 * self.rng.below(2) + u64::from(self.rgba);
+        match kind {
             0 => format!(
                 "glColor3f {} {} {}",
                 self.f(0.0, 1.0),

@@ -109,8 +109,13 @@ fn keep_failure(dir: &Path, r: &StreamResult, class: Class, o: &Options) -> Resu
         }
         t
     };
-    let fails = |lines: &[String]| matches!(compare::run(&text_of(lines), class, o.backend, o.driver), Ok(out) if !out.passed);
-    let mut fails = fails;
+    // The shrunk stream must fail the same way (a different failure found on the way
+    // is another difference, not this one).
+    let kind = compare::run(&r.generated.text(), class, o.backend, o.driver)?.kind();
+    let mut fails = |lines: &[String]| {
+        let out = compare::run(&text_of(lines), class, o.backend, o.driver);
+        matches!(out, Ok(out) if !out.passed && out.kind() == kind)
+    };
     let lines = if o.shrink {
         shrink::shrink(&r.generated.lines, &mut fails)
     } else {

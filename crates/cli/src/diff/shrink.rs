@@ -23,7 +23,7 @@ pub fn shrink(lines: &[String], fails: &mut dyn FnMut(&[String]) -> bool) -> Vec
             let end = (start + chunk).min(cur.len());
             let mut cand = cur[..start].to_vec();
             cand.extend_from_slice(&cur[end..]);
-            if !cand.is_empty() && test(&cand, &mut tries) {
+            if !cand.is_empty() && balanced(&cand) && test(&cand, &mut tries) {
                 cur = cand;
                 reduced = true;
             } else {
@@ -65,6 +65,27 @@ pub fn shrink(lines: &[String], fails: &mut dyn FnMut(&[String]) -> bool) -> Vec
     cur
 }
 
+/// Whether every `glBegin` has its `glEnd` and none nests: a shrunk stream stays a
+/// valid one (a stream ending inside `glBegin` leaves nothing to read back on Mesa,
+/// whose `glReadPixels` fails there).
+pub fn balanced(lines: &[String]) -> bool {
+    let mut inside = false;
+    for l in lines {
+        if l.starts_with("glBegin") {
+            if inside {
+                return false;
+            }
+            inside = true;
+        } else if l.starts_with("glEnd") && !l.starts_with("glEndList") {
+            if !inside {
+                return false;
+            }
+            inside = false;
+        }
+    }
+    !inside
+}
+
 /// Simpler replacements for `v`, simplest first.
 fn simpler_values(v: f64) -> Vec<String> {
     let mut out = Vec::new();
@@ -90,6 +111,9 @@ mod tests {
 
     #[test]
     fn shrinks_to_the_lines_and_values_that_matter() {
+        assert!(balanced(&["glBegin GL_POINTS".into(), "glEnd".into()]));
+        assert!(!balanced(&["glBegin GL_POINTS".into()]));
+        assert!(!balanced(&["glEnd".into()]));
         let lines: Vec<String> = (0..40).map(|i| format!("glCall {i}.37")).collect();
         // "Fails" while lines 7 and 23 are present and 23's value is above 20.
         let mut fails = |c: &[String]| {
