@@ -54,3 +54,39 @@ fn back_colour_material_tracks_each_vertex() {
     assert!(left[0] > 200 && left[2] < 30, "left {left:?}");
     assert!(right[2] > 200 && right[0] < 30, "right {right:?}");
 }
+
+/// Enabling `GL_COLOR_MATERIAL` does not copy the current colour into the material
+/// (GL 1.1 section 2.13.3: the material is updated "whenever the current color is
+/// changed"); Mesa 22.3 agrees: a grey diffuse material set before the enable stays grey
+/// until a `glColor` call, which then does update it.
+#[test]
+fn enabling_colour_material_keeps_the_material_until_a_colour_call() {
+    use minigl::gl::*;
+    use minigl::{Context, Gl};
+    let draw = |gl: &mut Context| {
+        gl.normal3f(0.0, 0.0, 1.0);
+        gl.begin(GL_QUADS);
+        gl.vertex2f(-1.0, -1.0);
+        gl.vertex2f(1.0, -1.0);
+        gl.vertex2f(1.0, 1.0);
+        gl.vertex2f(-1.0, 1.0);
+        gl.end();
+        gl.color_buffer()[..4].to_vec()
+    };
+    let mut gl = Context::new(4, 4).unwrap();
+    gl.enable(GL_LIGHTING);
+    gl.enable(GL_LIGHT0);
+    gl.materialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, &[0.5, 0.5, 0.5, 1.0]);
+    gl.color_material(GL_FRONT_AND_BACK, GL_DIFFUSE);
+    gl.enable(GL_COLOR_MATERIAL);
+    // Ambient 0.2 * 0.2 (model ambient times the default material ambient) + 0.5 diffuse.
+    let grey = (((0.2f32 * 0.2 + 0.5) * 255.0).round()) as u8;
+    assert_eq!(draw(&mut gl), [grey, grey, grey, 255]);
+    let mut m = [0.0f32; 4];
+    gl.get_materialfv(GL_FRONT, GL_DIFFUSE, &mut m);
+    assert_eq!(m, [0.5, 0.5, 0.5, 1.0]);
+    gl.color3f(1.0, 0.0, 0.0);
+    let red = draw(&mut gl);
+    assert_eq!(red[0], 255);
+    assert_eq!(red[1], (0.2f32 * 0.2 * 255.0).round() as u8);
+}

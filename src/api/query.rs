@@ -162,9 +162,12 @@ impl Context {
                 return;
             }
         }
-        if cap == GL_COLOR_MATERIAL && on {
-            self.apply_color_material();
-        }
+        // Enabling GL_COLOR_MATERIAL copies nothing: the material tracks the colour
+        // "whenever the current color is changed" (GL 1.1 section 2.13.3; GL 1.5 section
+        // 2.14.3 keeps the tracking to colour changes), so a material set before the
+        // enable stays until the next glColor. Mesa 22.3 draws the same (measured, and
+        // what classic programs that set a grey material, enable colour material and
+        // never call glColor show on it: grey).
         self.invalidate();
     }
 

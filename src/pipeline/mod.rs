@@ -180,21 +180,35 @@ impl DrawState {
     }
 
     /// The part of [`DrawState::window`] filled triangles need (no colour, no line
-    /// positions): `ndc * scale + translate` unfused, and y in the y-down frame that
-    /// triangle setup snaps in (unfused too, see `snap_y_down`).
+    /// positions), and y in the y-down frame that triangle setup snaps in: for the
+    /// vertices the draw module's vertex shader places, `fma(ndc, scale, translate)`
+    /// (`generate_viewport` in `draw_llvm.c`, `lp_build_fmuladd`; y but for the y-up
+    /// copy, which only culling and the reference profile read); for vertices
+    /// Mesa's C clipper made, unfused.
     #[inline]
     fn tri_window(&self, v: &Vertex) -> TriWin {
         let inv_w = 1.0 / v.clip[3];
         let ndc = [v.clip[0] * inv_w, v.clip[1] * inv_w, v.clip[2] * inv_w];
         let (s, t) = (self.vp_scale, self.vp_translate);
         let flip_t = self.fb_height - t[1];
+        if v.clipped {
+            return TriWin {
+                pos: [
+                    ndc[0] * s[0] + t[0],
+                    ndc[1] * s[1] + t[1],
+                    ndc[2] * s[2] + t[2],
+                ],
+                y_down: ndc[1] * -s[1] + flip_t,
+                inv_w,
+            };
+        }
         TriWin {
             pos: [
-                ndc[0] * s[0] + t[0],
+                setup::fmadd(ndc[0], s[0], t[0]),
                 ndc[1] * s[1] + t[1],
-                ndc[2] * s[2] + t[2],
+                setup::fmadd(ndc[2], s[2], t[2]),
             ],
-            y_down: ndc[1] * -s[1] + flip_t,
+            y_down: setup::fmadd(ndc[1], -s[1], flip_t),
             inv_w,
         }
     }
