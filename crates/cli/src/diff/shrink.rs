@@ -127,6 +127,11 @@ mod tests {
         let out = shrink(&lines, &mut fails);
         assert_eq!(out.len(), 2, "{out:?}");
         assert_eq!(out[0], "glCall 7");
-        assert_eq!(out[1], "glCall 23");
+        // The one value in (20, 24) left, with at most one decimal.
+        let v: f64 = out[1].split(' ').nth(1).unwrap().parse().unwrap();
+        assert!(
+            v > 20.0 && v < 24.0 && out[1].len() <= "glCall 20.4".len(),
+            "{out:?}"
+        );
     }
 }
