@@ -18,6 +18,7 @@ pub mod bench;
 pub mod case;
 pub mod compare;
 pub mod corpus;
+pub mod diff;
 pub mod embedded;
 pub mod fuzz;
 pub mod report;

@@ -284,7 +284,7 @@ impl Context {
             if let Some((c, _)) = e.color {
                 self.state.color = c;
                 if self.state.lighting.color_material {
-                    self.apply_color_material();
+                    self.apply_color_material(false);
                 }
             }
             if let Some((v, _)) = e.vertex {

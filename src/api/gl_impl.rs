@@ -34,8 +34,9 @@ impl Context {
     pub(crate) fn color_attr(&mut self, c: [f32; 4], size: u32) {
         self.note_attr(Attr::Color as usize, size);
         self.state.color = c;
+        self.color_in_batch = true;
         if self.state.lighting.color_material {
-            self.apply_color_material();
+            self.apply_color_material(false);
         }
     }
 
@@ -72,22 +73,10 @@ impl Context {
             | GL_COLOR_INDEXES => std::slice::from_ref(&pname),
             _ => return,
         };
-        let lm = &self.state.lighting;
-        let tracked = |p: GLenum, f: usize| {
-            lm.color_material
-                && (lm.color_material_mode == p
-                    || (lm.color_material_mode == GL_AMBIENT_AND_DIFFUSE
-                        && (p == GL_AMBIENT || p == GL_DIFFUSE)))
-                && match lm.color_material_face {
-                    GL_FRONT => f == 0,
-                    GL_BACK => f == 1,
-                    _ => true,
-                }
-        };
         let mut slots = Vec::new();
         for &f in faces {
             for &p in pnames {
-                if !tracked(p, f) {
+                if !self.color_material_tracks(p, f) {
                     slots.extend(material_slot(p, f));
                 }
             }

@@ -153,6 +153,11 @@ impl Immediate {
         self.last_prim = None;
     }
 
+    /// Whether attribute `slot` has been set since the vertex format was last reset.
+    pub fn in_format(&self, slot: usize) -> bool {
+        self.size[slot] > 0
+    }
+
     fn reset_format(&mut self) {
         self.size = [0; SLOTS];
         self.active = [0; SLOTS];

@@ -2,6 +2,7 @@
 //! `glColorMaterial`, with GL's validation.
 
 use super::context::Context;
+use super::immediate::material_slot;
 use super::state::{SpecularVector, MAX_LIGHTS};
 use crate::gl::*;
 use crate::math;
@@ -125,16 +126,31 @@ impl Context {
             self.set_error(GL_INVALID_VALUE);
             return;
         }
+        // A parameter colour material tracks keeps the colour: the glMaterial value is
+        // dropped, as Mesa 22.3 drops it (`vbo_exec_Materialfv` masks out
+        // `_ColorMaterialBitmask`; measured).
         for &f in faces {
+            let keep = |q: GLenum| !self.color_material_tracks(q, f);
+            let (amb, dif, spec, emi) = (
+                keep(GL_AMBIENT),
+                keep(GL_DIFFUSE),
+                keep(GL_SPECULAR),
+                keep(GL_EMISSION),
+            );
             let m = &mut self.state.lighting.material[f];
             match pname {
-                GL_AMBIENT => m.ambient = rgba(p),
-                GL_DIFFUSE => m.diffuse = rgba(p),
-                GL_SPECULAR => m.specular = rgba(p),
-                GL_EMISSION => m.emission = rgba(p),
+                GL_AMBIENT if amb => m.ambient = rgba(p),
+                GL_DIFFUSE if dif => m.diffuse = rgba(p),
+                GL_SPECULAR if spec => m.specular = rgba(p),
+                GL_EMISSION if emi => m.emission = rgba(p),
+                GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_EMISSION => {}
                 GL_AMBIENT_AND_DIFFUSE => {
-                    m.ambient = rgba(p);
-                    m.diffuse = rgba(p);
+                    if amb {
+                        m.ambient = rgba(p);
+                    }
+                    if dif {
+                        m.diffuse = rgba(p);
+                    }
                 }
                 GL_SHININESS => m.shininess = p[0],
                 // Colour indexes only matter in colour-index mode, which minigl (RGBA) has not.
@@ -146,6 +162,21 @@ impl Context {
             }
         }
         self.invalidate();
+    }
+
+    /// Whether `GL_COLOR_MATERIAL` is on and tracks parameter `pname` of face `f` (0 front,
+    /// 1 back).
+    pub(crate) fn color_material_tracks(&self, pname: GLenum, f: usize) -> bool {
+        let lm = &self.state.lighting;
+        lm.color_material
+            && (lm.color_material_mode == pname
+                || (lm.color_material_mode == GL_AMBIENT_AND_DIFFUSE
+                    && (pname == GL_AMBIENT || pname == GL_DIFFUSE)))
+            && match lm.color_material_face {
+                GL_FRONT => f == 0,
+                GL_BACK => f == 1,
+                _ => true,
+            }
     }
 
     /// `glColorMaterial`.
@@ -163,12 +194,15 @@ impl Context {
         }
         self.state.lighting.color_material_face = face;
         self.state.lighting.color_material_mode = mode;
-        self.apply_color_material();
+        self.apply_color_material(true);
     }
 
     /// With `GL_COLOR_MATERIAL` on, the current colour is copied into the tracked
-    /// material parameters (GL 1.5 section 2.14.3).
-    pub(crate) fn apply_color_material(&mut self) {
+    /// material parameters (GL 1.5 section 2.14.3). With `keep_pending`, a parameter
+    /// whose glMaterial value is still pending in the immediate-mode vertex format keeps
+    /// it, as on Mesa (see `set_enabled`); a colour change always wins (Mesa copies the
+    /// pending values first and then applies colour material).
+    pub(crate) fn apply_color_material(&mut self, keep_pending: bool) {
         let lm = &self.state.lighting;
         if !lm.color_material {
             return;
@@ -176,16 +210,22 @@ impl Context {
         let faces = material_faces(lm.color_material_face).unwrap_or(&[0, 1]);
         let mode = lm.color_material_mode;
         let c = self.state.color;
+        let pnames: &[GLenum] = match mode {
+            GL_AMBIENT_AND_DIFFUSE => &[GL_AMBIENT, GL_DIFFUSE],
+            _ => std::slice::from_ref(&mode),
+        };
         for &f in faces {
-            let m = &mut self.state.lighting.material[f];
-            match mode {
-                GL_AMBIENT => m.ambient = c,
-                GL_DIFFUSE => m.diffuse = c,
-                GL_SPECULAR => m.specular = c,
-                GL_EMISSION => m.emission = c,
-                _ => {
-                    m.ambient = c;
-                    m.diffuse = c;
+            for &p in pnames {
+                let pending = material_slot(p, f).is_some_and(|(s, _)| self.imm.in_format(s));
+                if keep_pending && pending {
+                    continue;
+                }
+                let m = &mut self.state.lighting.material[f];
+                match p {
+                    GL_AMBIENT => m.ambient = c,
+                    GL_DIFFUSE => m.diffuse = c,
+                    GL_SPECULAR => m.specular = c,
+                    _ => m.emission = c,
                 }
             }
         }

@@ -155,15 +155,24 @@ impl Context {
             }
             return;
         }
-        match self.cap_flag(cap) {
-            Some(flag) => *flag = on,
+        let was_on = match self.cap_flag(cap) {
+            Some(flag) => std::mem::replace(flag, on),
             None => {
                 self.set_error(GL_INVALID_ENUM);
                 return;
             }
-        }
-        if cap == GL_COLOR_MATERIAL && on {
-            self.apply_color_material();
+        };
+        // Enabling GL_COLOR_MATERIAL makes the tracked parameters "track the current
+        // color at all times" (GL 1.5 section 2.14.3): the current colour is copied into
+        // them. A parameter set by glMaterial since Mesa last flushed its immediate-mode
+        // vertex keeps the glMaterial value: Mesa 22.3 holds that value as a pending
+        // vertex attribute and copies it into the material at its next flush, after the
+        // enable's copy (`vbo_exec_copy_to_current`; measured: a grey diffuse material
+        // set just before the enable stays grey, while the untouched ambient takes the
+        // colour). Classic programs that set a material, enable colour material and never
+        // call glColor rely on that. See docs/mesa-divergences.md.
+        if cap == GL_COLOR_MATERIAL && on && !was_on {
+            self.apply_color_material(true);
         }
         self.invalidate();
     }

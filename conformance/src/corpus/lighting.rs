@@ -123,6 +123,9 @@ fn cases_list() -> Vec<Lit> {
         // colour per vertex for the back material only (it does for GL_FRONT_AND_BACK);
         // minigl follows GL 1.5 section 2.14.3, checked in tests/mesa_divergences.rs.
         lit("lighting/color-material-front-and-back", "glColorMaterial(GL_FRONT_AND_BACK, GL_DIFFUSE) with two-sided lighting on the tube", &["glLightModeli GL_LIGHT_MODEL_TWO_SIDE 1", "glColorMaterial GL_FRONT_AND_BACK GL_DIFFUSE", "glEnable GL_COLOR_MATERIAL"]).on(Scene::Tube).colors(),
+        lit("lighting/color-material-enable-copies", "glEnable(GL_COLOR_MATERIAL) copies the current colour into the tracked parameters (GL 1.5 section 2.14.3)", &["glColor3f 0.9 0.8 0.1", "glEnable GL_COLOR_MATERIAL"]),
+        lit("lighting/color-material-enable-pending", "a glMaterial value set just before glEnable(GL_COLOR_MATERIAL) stays (Mesa's pending vertex attribute); the untouched ambient takes the colour", &["glColor3f 0.9 0.8 0.1", "glMaterialfv GL_FRONT_AND_BACK GL_DIFFUSE {0.5 0.5 0.5 1}", "glEnable GL_COLOR_MATERIAL"]),
+        lit("lighting/color-material-drops-material", "glMaterial of a tracked parameter while GL_COLOR_MATERIAL is on is dropped", &["glColor3f 0.9 0.8 0.1", "glColorMaterial GL_FRONT_AND_BACK GL_DIFFUSE", "glEnable GL_COLOR_MATERIAL", "glMaterialfv GL_FRONT_AND_BACK GL_DIFFUSE {0.5 0.5 0.5 1}"]),
         lit("lighting/color-material-disabled", "glColorMaterial set but GL_COLOR_MATERIAL disabled: glColor does not change the material", &["glColorMaterial GL_FRONT GL_EMISSION"]).colors(),
         lit("lighting/rescale-normal", "GL_RESCALE_NORMAL under a uniform glScalef(0.6)", &["glEnable GL_RESCALE_NORMAL"]).scale([0.6, 0.6, 0.6]),
         lit("lighting/scaled-no-rescale", "a uniform glScalef(0.6) without normal rescaling: normals grow by 1/0.6", &[]).scale([0.6, 0.6, 0.6]),

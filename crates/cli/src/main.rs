@@ -39,6 +39,8 @@ enum Command {
     Demos(demos::DemoArgs),
     /// Time minigl against Mesa on fixed workloads; speed and error per renderer.
     Bench(bench::BenchArgs),
+    /// Differential testing: random call streams through minigl and Mesa, failures shrunk.
+    Diff(minigl_conformance::diff::DiffArgs),
 }
 
 fn main() -> ExitCode {
@@ -50,6 +52,7 @@ fn main() -> ExitCode {
         Some(Command::Conformance(a)) => conformance::run_conformance(&a),
         Some(Command::GenCorpus(a)) => conformance::run_gen_corpus(&a),
         Some(Command::Bench(a)) => bench::run_bench(&a),
+        Some(Command::Diff(a)) => minigl_conformance::diff::run_command(&a),
     };
     match result {
         Ok(code) => code,
