@@ -69,6 +69,7 @@ pub mod lecture;
 pub mod math;
 pub mod pipeline;
 pub mod profile;
+pub mod utility;
 
 pub use api::{Context, ContextError, Gl, GlError, Primitive, Unmodelled};
 pub use profile::Profile;

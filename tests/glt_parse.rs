@@ -347,11 +347,11 @@ fn unmodelled_function() {
         "t.glt:1:3: glFogf is outside the modelled subset"
     );
     check(
-        "gluSphere q 1 8 8",
+        "gluNewTess",
         K::Unmodelled,
         1,
         1,
-        "gluSphere is outside the modelled subset",
+        "gluNewTess is outside the modelled subset",
     );
 }
 

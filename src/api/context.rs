@@ -101,6 +101,8 @@ pub struct Context {
     /// Rendering profile and rasterizer threads (`crate::profile`).
     pub(crate) profile: crate::profile::Profile,
     pub(crate) threads: usize,
+    /// GLU's and GLUT's state for the `glu_*`/`glut_*` calls.
+    pub(crate) utility: crate::utility::UtilityState,
 }
 
 /// Most vertices one `glBegin`/`glEnd` may hold (about 1.2 GiB of vertex data);
@@ -128,6 +130,7 @@ impl Context {
             unmodelled_caps: Vec::new(),
             profile: crate::profile::Profile::Exact,
             threads: 1,
+            utility: crate::utility::UtilityState::default(),
         })
     }
 

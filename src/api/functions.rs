@@ -123,9 +123,40 @@ macro_rules! for_each_gl_function {
             get_lightfv "glGetLightfv" (light: val GLenum, pname: val GLenum, params: out [GLfloat]);
             get_materialfv "glGetMaterialfv" (face: val GLenum, pname: val GLenum, params: out [GLfloat]);
             get_clip_plane "glGetClipPlane" (plane: val GLenum, equation: out [GLdouble; 4]);
-            glu_perspective "gluPerspective" (fovy: val GLdouble, aspect: val GLdouble, near: val GLdouble, far: val GLdouble);
-            glu_look_at "gluLookAt" (eye_x: val GLdouble, eye_y: val GLdouble, eye_z: val GLdouble, center_x: val GLdouble, center_y: val GLdouble, center_z: val GLdouble, up_x: val GLdouble, up_y: val GLdouble, up_z: val GLdouble);
-            glu_ortho2d "gluOrtho2D" (left: val GLdouble, right: val GLdouble, bottom: val GLdouble, top: val GLdouble);
+            tex_coord2f "glTexCoord2f" (s: val GLfloat, t: val GLfloat);
+        }
+    };
+}
+
+/// Calls `$m! { entries }` with every modelled GLU and GLUT function, in the order
+/// of [`SIGNATURES`](crate::glt::SIGNATURES). Each entry is that of
+/// [`for_each_gl_function!`] followed by `=> path;`: the function that implements
+/// the call on any [`Gl`](crate::Gl), called as `path(gl, args…)`. These become
+/// provided methods of the trait, so a `Gl` implements them by implementing GL; the
+/// [`Recorder`](crate::glt::Recorder) overrides them to record the call itself.
+#[macro_export]
+macro_rules! for_each_utility_function {
+    ($m:ident) => {
+        $m! {
+            glu_perspective "gluPerspective" (fovy: val GLdouble, aspect: val GLdouble, near: val GLdouble, far: val GLdouble) => $crate::glu::perspective;
+            glu_look_at "gluLookAt" (eye_x: val GLdouble, eye_y: val GLdouble, eye_z: val GLdouble, center_x: val GLdouble, center_y: val GLdouble, center_z: val GLdouble, up_x: val GLdouble, up_y: val GLdouble, up_z: val GLdouble) => $crate::glu::look_at;
+            glu_ortho2d "gluOrtho2D" (left: val GLdouble, right: val GLdouble, bottom: val GLdouble, top: val GLdouble) => $crate::glu::ortho2d;
+            glu_pick_matrix "gluPickMatrix" (x: val GLdouble, y: val GLdouble, width: val GLdouble, height: val GLdouble, viewport: in [GLint; 4]) => $crate::glu::pick_matrix;
+            glu_project "gluProject" (obj_x: val GLdouble, obj_y: val GLdouble, obj_z: val GLdouble, model: in [GLdouble; 16], proj: in [GLdouble; 16], viewport: in [GLint; 4], win: out [GLdouble; 3]) -> GLint => $crate::glu::handles::project_into;
+            glu_un_project "gluUnProject" (win_x: val GLdouble, win_y: val GLdouble, win_z: val GLdouble, model: in [GLdouble; 16], proj: in [GLdouble; 16], viewport: in [GLint; 4], obj: out [GLdouble; 3]) -> GLint => $crate::glu::handles::unproject_into;
+            glu_un_project4 "gluUnProject4" (win_x: val GLdouble, win_y: val GLdouble, win_z: val GLdouble, clip_w: val GLdouble, model: in [GLdouble; 16], proj: in [GLdouble; 16], viewport: in [GLint; 4], near: val GLdouble, far: val GLdouble, obj: out [GLdouble; 4]) -> GLint => $crate::glu::handles::unproject4_into;
+            glu_error_string "gluErrorString" (code: val GLenum) -> Option<&'static str> => $crate::glu::handles::error_string_of;
+            glu_get_string "gluGetString" (name: val GLenum) -> Option<&'static str> => $crate::glu::handles::get_string_of;
+            glu_new_quadric "gluNewQuadric" () -> GLuint => $crate::glu::handles::new_quadric;
+            glu_quadric_normals "gluQuadricNormals" (quad: val GLuint, normals: val GLenum) => $crate::glu::handles::quadric_normals;
+            glu_quadric_orientation "gluQuadricOrientation" (quad: val GLuint, orientation: val GLenum) => $crate::glu::handles::quadric_orientation;
+            glu_quadric_draw_style "gluQuadricDrawStyle" (quad: val GLuint, style: val GLenum) => $crate::glu::handles::quadric_draw_style;
+            glu_quadric_texture "gluQuadricTexture" (quad: val GLuint, texture: val GLboolean) => $crate::glu::handles::quadric_texture;
+            glu_sphere "gluSphere" (quad: val GLuint, radius: val GLdouble, slices: val GLint, stacks: val GLint) => $crate::glu::handles::sphere_of;
+            glu_cylinder "gluCylinder" (quad: val GLuint, base: val GLdouble, top: val GLdouble, height: val GLdouble, slices: val GLint, stacks: val GLint) => $crate::glu::handles::cylinder_of;
+            glu_disk "gluDisk" (quad: val GLuint, inner: val GLdouble, outer: val GLdouble, slices: val GLint, loops: val GLint) => $crate::glu::handles::disk_of;
+            glu_partial_disk "gluPartialDisk" (quad: val GLuint, inner: val GLdouble, outer: val GLdouble, slices: val GLint, loops: val GLint, start: val GLdouble, sweep: val GLdouble) => $crate::glu::handles::partial_disk_of;
+            glu_delete_quadric "gluDeleteQuadric" (quad: val GLuint) => $crate::glu::handles::delete_quadric;
         }
     };
 }
@@ -151,6 +182,18 @@ macro_rules! gl_param_type {
     };
 }
 
+/// The GLU and GLUT calls as provided methods of [`Gl`].
+macro_rules! define_utility_defaults {
+    ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)? => $imp:path;)*) => {
+        $(
+            #[doc = concat!("`", $cname, "`, issued as the GL calls it makes (see [`", stringify!($imp), "`]).")]
+            fn $method(&mut self $(, $p: $crate::gl_param_type!($kind $t))*) $(-> $ret)? {
+                $imp(self $(, $p)*)
+            }
+        )*
+    };
+}
+
 macro_rules! define_gl_trait {
     ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)?;)*) => {
         /// OpenGL 1.x under its own names: `gl.begin(GL_POLYGON)` for `glBegin(GL_POLYGON)`.
@@ -160,12 +203,22 @@ macro_rules! define_gl_trait {
         /// the Mesa replayer (crate `minigl-mesa`), so one program drives all three.
         /// A GL error sets the error flag read by `get_error`, exactly as GL does;
         /// an array shorter than the function reads is `GL_INVALID_VALUE`.
+        ///
+        /// The GLU and GLUT calls (`glu_sphere`, `glut_solid_teapot`, …) are provided
+        /// methods that issue the GL calls libGLU and freeglut issue; they keep their
+        /// state (quadrics, freeglut's caches) in [`Gl::utility_state`].
         #[allow(clippy::too_many_arguments)]
         pub trait Gl {
             $(
                 #[doc = concat!("`", $cname, "`")]
                 fn $method(&mut self $(, $p: $crate::gl_param_type!($kind $t))*) $(-> $ret)?;
             )*
+
+            /// What GLU and GLUT keep between calls on this `Gl` (not GL state: GL
+            /// never sees it).
+            fn utility_state(&mut self) -> &mut $crate::utility::UtilityState;
+
+            $crate::for_each_utility_function!(define_utility_defaults);
         }
     };
 }

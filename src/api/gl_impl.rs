@@ -475,26 +475,12 @@ impl Gl for Context {
             *equation = v;
         }
     }
-    fn glu_perspective(&mut self, fovy: f64, aspect: f64, near: f64, far: f64) {
-        crate::glu::perspective(self, fovy, aspect, near, far);
+    fn tex_coord2f(&mut self, s: f32, t: f32) {
+        // GL 1.5 section 2.7: glTexCoord2 sets r = 0 and q = 1. Allowed between
+        // Begin and End; without texturing the coordinates do not reach a fragment.
+        self.state.tex_coord = [s, t, 0.0, 1.0];
     }
-    fn glu_look_at(
-        &mut self,
-        eye_x: f64,
-        eye_y: f64,
-        eye_z: f64,
-        center_x: f64,
-        center_y: f64,
-        center_z: f64,
-        up_x: f64,
-        up_y: f64,
-        up_z: f64,
-    ) {
-        crate::glu::look_at(
-            self, eye_x, eye_y, eye_z, center_x, center_y, center_z, up_x, up_y, up_z,
-        );
-    }
-    fn glu_ortho2d(&mut self, left: f64, right: f64, bottom: f64, top: f64) {
-        crate::glu::ortho2d(self, left, right, bottom, top);
+    fn utility_state(&mut self) -> &mut crate::utility::UtilityState {
+        &mut self.utility
     }
 }

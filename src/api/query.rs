@@ -206,6 +206,7 @@ impl Context {
             GL_PROJECTION_MATRIX => GetValue::Float(floats(st.projection())),
             GL_CURRENT_COLOR => GetValue::Normalized(floats(&st.color)),
             GL_CURRENT_NORMAL => GetValue::Normalized(floats(&st.normal)),
+            GL_CURRENT_TEXTURE_COORDS => GetValue::Float(floats(&st.tex_coord)),
             GL_VIEWPORT => GetValue::Int(st.viewport.iter().map(|&v| i64::from(v)).collect()),
             GL_SCISSOR_BOX => GetValue::Int(st.scissor.iter().map(|&v| i64::from(v)).collect()),
             GL_DEPTH_RANGE => GetValue::Normalized(st.depth_range.to_vec()),

@@ -136,6 +136,9 @@ pub struct State {
     pub color: [f32; 4],
     /// `GL_CURRENT_NORMAL`.
     pub normal: [f32; 3],
+    /// `GL_CURRENT_TEXTURE_COORDS` (GL 1.5 section 2.7): kept as state only, since
+    /// texturing is outside the modelled subset.
+    pub tex_coord: [f32; 4],
     /// Lights, materials, light model.
     pub lighting: LightingState,
     /// `GL_SHADE_MODEL`: `GL_FLAT`, `GL_SMOOTH` or `GL_PHONG_WIN`.
@@ -201,6 +204,7 @@ impl State {
             depth_range: [0.0, 1.0],
             color: [1.0; 4],
             normal: [0.0, 0.0, 1.0],
+            tex_coord: [0.0, 0.0, 0.0, 1.0],
             lighting: LightingState {
                 enabled: false,
                 lights: std::array::from_fn(LightState::initial),

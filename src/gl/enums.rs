@@ -176,6 +176,7 @@ gl_enums! {
     // Queries (glGet*).
     GL_CURRENT_COLOR = 0x0B00,
     GL_CURRENT_NORMAL = 0x0B02,
+    GL_CURRENT_TEXTURE_COORDS = 0x0B03,
     GL_POINT_SIZE = 0x0B11,
     GL_LINE_WIDTH = 0x0B21,
     GL_POLYGON_MODE = 0x0B40,

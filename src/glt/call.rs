@@ -48,4 +48,8 @@ pub enum QueryValue {
     Floats(Vec<f64>),
     /// glReadPixels.
     Bytes(Vec<u8>),
+    /// A C string (gluErrorString), `None` for `NULL`.
+    Text(Option<String>),
+    /// A return value and the output array the call wrote (gluProject).
+    Returned(Box<QueryValue>, Box<QueryValue>),
 }

@@ -21,6 +21,9 @@ pub enum ParseErrorKind {
     OutOfRange,
     /// Too few or too many arguments, or an array with the wrong number of values.
     WrongCount,
+    /// A quadric number that `gluNewQuadric` has not returned earlier in the stream,
+    /// or one already deleted.
+    UnknownName,
     /// A directive after the first call, or given twice.
     MisplacedDirective,
     /// A line starting with `@` that names no known directive.

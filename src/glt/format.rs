@@ -11,12 +11,19 @@ use super::{Call, Elem, Param, QueryValue, Ret};
 /// print as the shortest decimal that reads back to the same `f32` (for
 /// `GLfloat` results) or `f64` (for `GLdouble`), so equal values print alike
 /// (`-0` as `0`, every NaN as `nan`) and any difference shows; booleans print as
-/// `GL_TRUE`/`GL_FALSE` and errors by name.
+/// `GL_TRUE`/`GL_FALSE` and errors by name; a string in double quotes (`NULL`
+/// for none); a return value with an output array as `GL_TRUE {1 2 3}`.
 pub fn format_query(call: &Call, value: &QueryValue) -> String {
     let mut out = format!("{}: {}", call.line, call.func.name);
     write_args(call, &mut out);
     out.push_str(" -> ");
     let bare = call.func.ret != Ret::Void;
+    push_value(call, value, bare, &mut out);
+    out
+}
+
+/// Appends one value: bare when it is a single return value, else in braces.
+fn push_value(call: &Call, value: &QueryValue, bare: bool, out: &mut String) {
     let double = call
         .func
         .params
@@ -42,6 +49,16 @@ pub fn format_query(call: &Call, value: &QueryValue) -> String {
             })
             .collect(),
         QueryValue::Bytes(v) => v.iter().map(u8::to_string).collect(),
+        QueryValue::Text(t) => vec![match t {
+            Some(t) => format!("{t:?}"),
+            None => "NULL".to_string(),
+        }],
+        QueryValue::Returned(ret, written) => {
+            push_value(call, ret, true, out);
+            out.push(' ');
+            push_value(call, written, false, out);
+            return;
+        }
     };
     if bare && items.len() == 1 {
         out.push_str(&items[0]);
@@ -50,7 +67,6 @@ pub fn format_query(call: &Call, value: &QueryValue) -> String {
         out.push_str(&items.join(" "));
         out.push('}');
     }
-    out
 }
 
 /// A `GLfloat` result: the shortest decimal that reads back to the same f32,

@@ -7,6 +7,7 @@ mod parse;
 mod recorder;
 mod replay;
 mod signature;
+mod utility;
 mod write;
 
 pub use call::{Arg, Call, QueryValue, Stream};
@@ -18,4 +19,5 @@ pub use replay::{replay, replay_call, replay_minigl};
 pub use signature::{
     get_count, pname_count, signature, Count, Elem, Param, Ret, Signature, SIGNATURES, UNMODELLED,
 };
+pub use utility::MAX_STREAM_LOOPS;
 pub use write::{write, write_call};

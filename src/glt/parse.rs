@@ -33,6 +33,7 @@ pub fn parse(text: &str, file: &str) -> Result<Stream, ParseError> {
         calls: Vec::new(),
     };
     let mut size_line: Option<usize> = None;
+    let mut names = super::utility::StreamNames::default();
     for (i, raw) in text.lines().enumerate() {
         let lp = LineParser {
             file,
@@ -52,7 +53,11 @@ pub fn parse(text: &str, file: &str) -> Result<Stream, ParseError> {
                 continue;
             }
         }
-        stream.calls.push(lp.call(&toks)?);
+        let call = lp.call(&toks)?;
+        if let Err((arg, kind, message)) = names.check(&call) {
+            return Err(lp.err(kind, lp.arg_col(&toks, arg), message));
+        }
+        stream.calls.push(call);
     }
     Ok(stream)
 }
@@ -204,6 +209,7 @@ enum Ty {
     Bitfield,
     Bool,
     Int,
+    Uint,
     Sizei,
     Float,
     Double,
@@ -219,6 +225,7 @@ impl Ty {
             Param::Bitfield => Ty::Bitfield,
             Param::Bool => Ty::Bool,
             Param::Int => Ty::Int,
+            Param::Uint => Ty::Uint,
             Param::Sizei => Ty::Sizei,
             Param::Float => Ty::Float,
             Param::Double => Ty::Double,
@@ -245,6 +252,7 @@ impl Ty {
             Ty::Bitfield => "GLbitfield",
             Ty::Bool => "GLboolean",
             Ty::Int => "GLint",
+            Ty::Uint => "GLuint",
             Ty::Sizei => "GLsizei",
             Ty::Float => "GLfloat",
             Ty::Double => "GLdouble",
@@ -262,7 +270,7 @@ impl Ty {
     /// Inclusive integer range of the C type.
     fn int_range(self) -> (i128, i128) {
         match self {
-            Ty::Enum | Ty::Bitfield => (0, i128::from(u32::MAX)),
+            Ty::Enum | Ty::Bitfield | Ty::Uint => (0, i128::from(u32::MAX)),
             Ty::Bool | Ty::UByte => (0, 255),
             Ty::Int | Ty::Sizei => (i128::from(i32::MIN), i128::from(i32::MAX)),
             Ty::Short => (i128::from(i16::MIN), i128::from(i16::MAX)),
@@ -704,6 +712,17 @@ impl<'a> LineParser<'a> {
         Ok((rest, self.end_col()))
     }
 
+    /// The column of written argument `index` of a call that parsed.
+    fn arg_col(&self, toks: &[Token<'a>], index: usize) -> usize {
+        let groups = self
+            .delimit(&toks[1..])
+            .and_then(|(args, _)| self.groups(args));
+        match groups {
+            Ok(g) => g.get(index).map_or(toks[0].col, Group::col),
+            Err(_) => toks[0].col,
+        }
+    }
+
     fn unexpected_after(&self, t: &Token<'a>) -> ParseError {
         self.err(
             K::Syntax,
@@ -994,7 +1013,22 @@ impl<'a> LineParser<'a> {
         let first = w.chars().next().unwrap_or(' ');
         let is_word = (first.is_alphabetic() || first == '_') && !matches!(w, "nan" | "inf");
         let n = if is_word {
-            if w.starts_with("GL_") {
+            if w.starts_with("GLU_") {
+                match crate::glu::glu_enum_value(w) {
+                    Some(v) => Num::Int(i128::from(v)),
+                    None => {
+                        let near = suggest(w, crate::glu::GLU_ENUM_NAMES.iter().map(|(n, _)| *n));
+                        return Err(self.err(
+                            K::UnknownEnum,
+                            col,
+                            format!(
+                                "unknown enum `{w}`; expected a GLU_ name or a number{}",
+                                hint(near)
+                            ),
+                        ));
+                    }
+                }
+            } else if w.starts_with("GL_") {
                 match gl::enum_value(w) {
                     Some(v) => Num::Int(i128::from(v)),
                     None => {

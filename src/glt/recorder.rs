@@ -8,6 +8,13 @@ use crate::Gl;
 
 /// Wraps a [`Gl`], forwarding each call to it and recording it.
 ///
+/// A GLU or GLUT call made through the recorder's own methods
+/// (`rec.glu_sphere(…)`, `rec.glut_solid_teapot(…)`) is recorded as that one call,
+/// as the program wrote it; the wrapped `Gl` issues the GL calls it stands for, and
+/// so does every replay of the stream. The free functions of [`crate::glu`] and
+/// [`crate::glut`] called on a recorder (`glu::sphere(&mut rec, …)`) record the GL
+/// calls themselves instead.
+///
 /// ```
 /// use minigl::glt::{Recorder, write};
 /// # use minigl::Gl;
@@ -156,17 +163,38 @@ macro_rules! record_arg {
     };
 }
 
+/// One recording method per function of a list (GL or GLU/GLUT).
+macro_rules! record_methods {
+    ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)?;)*) => {
+        $(
+            fn $method(&mut self $(, $p: $crate::gl_param_type!($kind $t))*) $(-> $ret)? {
+                let args = vec![$(record_arg!($kind $t, $p)),*];
+                self.record($cname, args);
+                self.inner.$method($($p),*)
+            }
+        )*
+    };
+}
+
+/// GLU and GLUT calls are recorded as themselves: the wrapped `Gl` issues their GL
+/// calls (unrecorded), and replaying the stream issues them again.
+macro_rules! record_utility_methods {
+    ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)? => $imp:path;)*) => {
+        record_methods! { $($method $cname ($($p : $kind $t),*) $(-> $ret)?;)* }
+    };
+}
+
 macro_rules! define_recorder {
     ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)?;)*) => {
         #[allow(clippy::too_many_arguments)]
         impl<G: Gl> Gl for Recorder<G> {
-            $(
-                fn $method(&mut self $(, $p: $crate::gl_param_type!($kind $t))*) $(-> $ret)? {
-                    let args = vec![$(record_arg!($kind $t, $p)),*];
-                    self.record($cname, args);
-                    self.inner.$method($($p),*)
-                }
-            )*
+            record_methods! { $($method $cname ($($p : $kind $t),*) $(-> $ret)?;)* }
+
+            fn utility_state(&mut self) -> &mut $crate::utility::UtilityState {
+                self.inner.utility_state()
+            }
+
+            crate::for_each_utility_function!(record_utility_methods);
         }
     };
 }

@@ -100,8 +100,31 @@ impl RetValue for u32 {
     fn query(self, ret: Ret) -> Option<QueryValue> {
         Some(match ret {
             Ret::Bool => QueryValue::Bools(vec![self != 0]),
+            Ret::Name => QueryValue::Ints(vec![i64::from(self)]),
             _ => QueryValue::Error(self),
         })
+    }
+}
+
+/// GLU's `GLint` results (`gluProject`): `GL_TRUE` or `GL_FALSE`.
+impl RetValue for i32 {
+    fn query(self, _: Ret) -> Option<QueryValue> {
+        Some(QueryValue::Bools(vec![self != 0]))
+    }
+}
+
+/// A C string result, `None` for `NULL`.
+impl RetValue for Option<&'static str> {
+    fn query(self, _: Ret) -> Option<QueryValue> {
+        Some(QueryValue::Text(self.map(str::to_string)))
+    }
+}
+
+/// The query value of a call that returned `ret` (if anything) and wrote `out`.
+fn with_out(ret: Option<QueryValue>, out: QueryValue) -> QueryValue {
+    match ret {
+        Some(r) => QueryValue::Returned(Box::new(r), Box::new(out)),
+        None => out,
     }
 }
 
@@ -157,38 +180,65 @@ macro_rules! pass_arg {
 /// Reads back an output local after the call.
 macro_rules! collect_out {
     (out $t:tt, $v:ident, $q:ident, $e:expr) => {
-        $q = Some(out_value(&$v[..], $e));
+        $q = Some(with_out($q.take(), out_value(&$v[..], $e)));
     };
     ($kind:ident $t:tt, $v:ident, $q:ident, $e:expr) => {};
 }
 
-macro_rules! define_replay_call {
+/// A `match` over the calls of one function list: `Some(query)` when `$call`
+/// is one of them (after calling it on `$gl`), `None` otherwise.
+macro_rules! replay_match {
+    ($call:ident, $gl:ident; $($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*);)*) => {{
+        let mut args = $call.args.iter();
+        match $call.func.name {
+            $($cname => {
+                $(let mut $p = bind_arg!($kind $t, args.next());)*
+                let ret = $gl.$method($(pass_arg!($kind $t, $p)),*);
+                let mut query = RetValue::query(ret, $call.func.ret);
+                $(collect_out!($kind $t, $p, query, out_elem($call));)*
+                Some(query)
+            })*
+            _ => None,
+        }
+    }};
+}
+
+macro_rules! define_replay_gl {
     ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)?;)*) => {
-        /// Replays one call on `gl`; returns its query line (see
-        /// [`format_query`]) when the call is a query.
-        ///
-        /// Arguments convert to the C types as a C compiler would (`as f32` for a
-        /// `GLfloat`, `as i16` for a `GLshort`, …); a [`Call`] built by hand with
-        /// missing arguments gets zeros, never a panic.
+        /// Replays `call` if it is a GL call.
         #[allow(unused_mut, unused_variables, unused_assignments, clippy::let_unit_value)]
-        pub fn replay_call<G: Gl + ?Sized>(call: &Call, gl: &mut G) -> Option<String> {
-            let mut args = call.args.iter();
-            let value: Option<QueryValue> = match call.func.name {
-                $($cname => {
-                    $(let mut $p = bind_arg!($kind $t, args.next());)*
-                    let ret = gl.$method($(pass_arg!($kind $t, $p)),*);
-                    let mut query = RetValue::query(ret, call.func.ret);
-                    $(collect_out!($kind $t, $p, query, out_elem(call));)*
-                    query
-                })*
-                _ => None,
-            };
-            value.map(|v| format_query(call, &v))
+        fn replay_gl<G: Gl + ?Sized>(call: &Call, gl: &mut G) -> Option<Option<QueryValue>> {
+            replay_match!(call, gl; $($method $cname ($($p : $kind $t),*);)*)
         }
     };
 }
 
-crate::for_each_gl_function!(define_replay_call);
+macro_rules! define_replay_utility {
+    ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)? => $imp:path;)*) => {
+        /// Replays `call` if it is a GLU or GLUT call.
+        #[allow(unused_mut, unused_variables, unused_assignments, clippy::let_unit_value)]
+        fn replay_utility<G: Gl + ?Sized>(call: &Call, gl: &mut G) -> Option<Option<QueryValue>> {
+            replay_match!(call, gl; $($method $cname ($($p : $kind $t),*);)*)
+        }
+    };
+}
+
+crate::for_each_gl_function!(define_replay_gl);
+crate::for_each_utility_function!(define_replay_utility);
+
+/// Replays one call on `gl`; returns its query line (see [`format_query`]) when
+/// the call is a query.
+///
+/// Arguments convert to the C types as a C compiler would (`as f32` for a
+/// `GLfloat`, `as i16` for a `GLshort`, …); a [`Call`] built by hand with
+/// missing arguments gets zeros, never a panic. GLU and GLUT calls replay as
+/// the `Gl`'s `glu_*`/`glut_*` methods, which issue their GL calls on `gl`.
+pub fn replay_call<G: Gl + ?Sized>(call: &Call, gl: &mut G) -> Option<String> {
+    let value = replay_gl(call, gl)
+        .or_else(|| replay_utility(call, gl))
+        .flatten();
+    value.map(|v| format_query(call, &v))
+}
 
 /// Replays every call of `stream` on `gl`, in order; returns the query lines.
 ///

@@ -44,6 +44,8 @@ pub enum Param {
     Bool,
     /// `GLint`.
     Int,
+    /// `GLuint`: a name (a GLU quadric's number).
+    Uint,
     /// `GLsizei`.
     Sizei,
     /// `GLfloat` (also `GLclampf`).
@@ -69,8 +71,12 @@ pub enum Ret {
     Void,
     /// `GLenum` (glGetError).
     Enum,
-    /// `GLboolean` (glIsEnabled).
+    /// `GLboolean` (glIsEnabled), or GLU's `GLint` `GL_TRUE`/`GL_FALSE` (gluProject).
     Bool,
+    /// `GLuint`: a name the call created (gluNewQuadric), printed as a number.
+    Name,
+    /// `const GLubyte *`: a C string or `NULL` (gluErrorString).
+    Text,
 }
 
 /// A modelled function.
@@ -85,9 +91,17 @@ pub struct Signature {
 }
 
 impl Signature {
-    /// True for GLU helpers (matrix builders), which Mesa's GL library does not export.
+    /// True for GLU functions, which Mesa's GL library does not export.
     pub fn is_glu(&self) -> bool {
         self.name.starts_with("glu")
+    }
+    /// True for GLU and GLUT functions: replayed as the GL calls they issue.
+    pub fn is_utility(&self) -> bool {
+        self.is_glu() || self.name.starts_with("glut")
+    }
+    /// True when the first argument names a quadric `gluNewQuadric` returned.
+    pub fn takes_quadric(&self) -> bool {
+        self.is_glu() && (self.name.starts_with("gluQuadric") || QUADRIC_CALLS.contains(&self.name))
     }
     /// True when the call prints a line on replay (a return value or an output array).
     pub fn is_query(&self) -> bool {
@@ -163,6 +177,8 @@ sigs! {
     "glColor4dv": [arr(E::F64, 4)];
     "glColor3ubv": [arr(E::U8, 3)];
     "glColor4ubv": [arr(E::U8, 4)];
+    // 2.7 Vertex specification: texture coordinates, kept as current state.
+    "glTexCoord2f": [Float, Float];
     // 2.10 Coordinate transformations.
     "glMatrixMode": [Enum];
     "glLoadIdentity": [];
@@ -232,11 +248,36 @@ sigs! {
     "glGetLightfv": [Enum, Enum, Out(E::F32, Count::ByPname(1))];
     "glGetMaterialfv": [Enum, Enum, Out(E::F32, Count::ByPname(1))];
     "glGetClipPlane": [Enum, Out(E::F64, Count::Fixed(4))];
-    // GLU matrix helpers.
+    // GLU 1.3: matrix helpers (section 4), projection, strings, quadrics (section 6).
     "gluPerspective": [Double, Double, Double, Double];
     "gluLookAt": [Double, Double, Double, Double, Double, Double, Double, Double, Double];
     "gluOrtho2D": [Double, Double, Double, Double];
+    "gluPickMatrix": [Double, Double, Double, Double, arr(E::I32, 4)];
+    "gluProject": [Double, Double, Double, arr(E::F64, 16), arr(E::F64, 16), arr(E::I32, 4), Out(E::F64, Count::Fixed(3))] -> Bool;
+    "gluUnProject": [Double, Double, Double, arr(E::F64, 16), arr(E::F64, 16), arr(E::I32, 4), Out(E::F64, Count::Fixed(3))] -> Bool;
+    "gluUnProject4": [Double, Double, Double, Double, arr(E::F64, 16), arr(E::F64, 16), arr(E::I32, 4), Double, Double, Out(E::F64, Count::Fixed(4))] -> Bool;
+    "gluErrorString": [Enum] -> Text;
+    "gluGetString": [Enum] -> Text;
+    "gluNewQuadric": [] -> Name;
+    "gluQuadricNormals": [Uint, Enum];
+    "gluQuadricOrientation": [Uint, Enum];
+    "gluQuadricDrawStyle": [Uint, Enum];
+    "gluQuadricTexture": [Uint, Bool];
+    "gluSphere": [Uint, Double, Int, Int];
+    "gluCylinder": [Uint, Double, Double, Double, Int, Int];
+    "gluDisk": [Uint, Double, Double, Int, Int];
+    "gluPartialDisk": [Uint, Double, Double, Int, Int, Double, Double];
+    "gluDeleteQuadric": [Uint];
 }
+
+/// The GLU calls besides `gluQuadric*` whose first argument is a quadric.
+const QUADRIC_CALLS: &[&str] = &[
+    "gluSphere",
+    "gluCylinder",
+    "gluDisk",
+    "gluPartialDisk",
+    "gluDeleteQuadric",
+];
 
 /// The signature of a modelled function.
 pub fn signature(name: &str) -> Option<&'static Signature> {
@@ -323,7 +364,6 @@ pub const UNMODELLED: &[&str] = &[
     "glStencilMask",
     "glStencilOp",
     "glTexCoord1f",
-    "glTexCoord2f",
     "glTexCoord3f",
     "glTexCoord4f",
     "glTexCoord2fv",
@@ -362,15 +402,19 @@ pub const UNMODELLED: &[&str] = &[
     "glGetMaterialiv",
     "glIsList",
     "glIsTexture",
+    "gluBuild1DMipmaps",
     "gluBuild2DMipmaps",
-    "gluNewQuadric",
-    "gluSphere",
-    "gluCylinder",
-    "gluDisk",
-    "gluProject",
-    "gluUnProject",
-    "gluPickMatrix",
-    "gluErrorString",
+    "gluScaleImage",
+    "gluCheckExtension",
+    "gluQuadricCallback",
+    "gluNewTess",
+    "gluDeleteTess",
+    "gluTessBeginPolygon",
+    "gluTessVertex",
+    "gluTessCallback",
+    "gluNewNurbsRenderer",
+    "gluNurbsSurface",
+    "gluNurbsCurve",
 ];
 
 /// Number of values the array parameter of `func` carries for `pname`, or `None`
@@ -418,7 +462,8 @@ pub fn get_count(pname: u32) -> Option<usize> {
         | GL_SCISSOR_BOX
         | GL_COLOR_CLEAR_VALUE
         | GL_COLOR_WRITEMASK
-        | GL_LIGHT_MODEL_AMBIENT => 4,
+        | GL_LIGHT_MODEL_AMBIENT
+        | GL_CURRENT_TEXTURE_COORDS => 4,
         GL_CURRENT_NORMAL => 3,
         GL_DEPTH_RANGE | GL_POLYGON_MODE | GL_MAX_VIEWPORT_DIMS | GL_POINT_SIZE_RANGE
         | GL_LINE_WIDTH_RANGE => 2,

@@ -196,6 +196,14 @@ fn role_of(func: &str, index: usize) -> Role {
 /// that share the value, the one that fits the function (`glBegin(0)` is
 /// `GL_POINTS`, `glBlendFunc(0, …)` `GL_ZERO`); `None` when no name fits.
 pub(crate) fn enum_name_for(func: &str, index: usize, value: u32) -> Option<&'static str> {
+    if func.starts_with("glu") {
+        let glu = crate::glu::glu_enum_name(value);
+        // gluErrorString takes GL's errors as well as GLU's.
+        return match func {
+            "gluErrorString" => glu.or_else(|| name_in_role(Role::Error, value)),
+            _ => glu,
+        };
+    }
     name_in_role(role_of(func, index), value)
 }
 

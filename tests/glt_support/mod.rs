@@ -13,6 +13,8 @@ use minigl::Gl;
 pub struct LogGl {
     /// One entry per call, in order.
     pub log: Vec<String>,
+    /// Unused: GLU and GLUT calls are logged, not run.
+    pub utility: minigl::utility::UtilityState,
 }
 
 /// Fills an output array with values that depend on position and call count.
@@ -54,6 +56,16 @@ impl Answer for u32 {
         [0, 0x0500, 0x0501, 0x0502][n % 4]
     }
 }
+impl Answer for i32 {
+    fn answer(n: usize) -> Self {
+        (n % 2) as i32
+    }
+}
+impl Answer for Option<&'static str> {
+    fn answer(n: usize) -> Self {
+        [None, Some("an answer")][n % 2]
+    }
+}
 
 macro_rules! log_arg {
     (val, $p:ident, $n:expr) => {
@@ -70,18 +82,37 @@ macro_rules! log_arg {
     }};
 }
 
+macro_rules! log_methods {
+    ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)?;)*) => {
+        $(
+            fn $method(&mut self $(, $p: minigl::gl_param_type!($kind $t))*) $(-> $ret)? {
+                let n = self.log.len();
+                let parts: Vec<String> = vec![$(log_arg!($kind, $p, n)),*];
+                self.log.push(format!("{}({})", $cname, parts.join(", ")));
+                $(<$ret as Answer>::answer(n))?
+            }
+        )*
+    };
+}
+
+/// GLU and GLUT calls are logged as themselves, not as the GL calls they issue.
+macro_rules! log_utility_methods {
+    ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)? => $imp:path;)*) => {
+        log_methods! { $($method $cname ($($p : $kind $t),*) $(-> $ret)?;)* }
+    };
+}
+
 macro_rules! log_gl {
     ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)?;)*) => {
         #[allow(clippy::too_many_arguments, unused_variables)]
         impl Gl for LogGl {
-            $(
-                fn $method(&mut self $(, $p: minigl::gl_param_type!($kind $t))*) $(-> $ret)? {
-                    let n = self.log.len();
-                    let parts: Vec<String> = vec![$(log_arg!($kind, $p, n)),*];
-                    self.log.push(format!("{}({})", $cname, parts.join(", ")));
-                    $(<$ret as Answer>::answer(n))?
-                }
-            )*
+            log_methods! { $($method $cname ($($p : $kind $t),*) $(-> $ret)?;)* }
+
+            fn utility_state(&mut self) -> &mut minigl::utility::UtilityState {
+                &mut self.utility
+            }
+
+            minigl::for_each_utility_function!(log_utility_methods);
         }
     };
 }
@@ -136,6 +167,7 @@ pub fn int_for(r: &mut Lcg, ty: Param) -> i64 {
             _ => r.range(0, 1),
         },
         Param::Int | Param::Sizei => r.range(i32::MIN as i64, i32::MAX as i64),
+        Param::Uint => r.below(1 << 32) as i64,
         Param::Short => r.range(i16::MIN as i64, i16::MAX as i64),
         Param::Byte => r.range(-128, 127),
         Param::UByte => r.range(0, 255),
@@ -217,6 +249,10 @@ pub fn random_call(r: &mut Lcg, sig: &'static Signature, line: usize, exact: boo
                 };
                 Arg::Out(n)
             }
+            // Quadric 1 (gluNewQuadric comes first among the GLU calls, gluDeleteQuadric
+            // last), and small counts, which a stream must keep.
+            Param::Uint if sig.takes_quadric() => Arg::Int(1),
+            Param::Int if sig.is_utility() => Arg::Int(r.range(-3, 40)),
             _ if sig.name == "glReadPixels" && i >= 2 => Arg::Int(match i {
                 2 | 3 => r.range(-2, 20),
                 4 => [GL_RGBA, GL_RGB][r.below(2) as usize] as i64,

@@ -48,6 +48,8 @@ impl LogCall {
 pub struct Log {
     /// The calls, in order.
     pub calls: Vec<LogCall>,
+    /// GLU's and GLUT's state (their calls are logged as the GL calls they issue).
+    pub utility: minigl::utility::UtilityState,
 }
 
 impl Log {
@@ -88,6 +90,10 @@ macro_rules! impl_log {
                     Default::default()
                 }
             )*
+
+            fn utility_state(&mut self) -> &mut minigl::utility::UtilityState {
+                &mut self.utility
+            }
         }
     };
 }

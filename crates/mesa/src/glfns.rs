@@ -7,7 +7,9 @@
 //! the C types: scalars by value; an `in` array through a zero-padded copy of at least
 //! [`PAD`] elements, so that Mesa never reads past a short slice; an `out` array
 //! through a zero-filled buffer of at least [`MesaContext::out_min`] elements, copied
-//! back into the slice. The GLU helpers run [`minigl::glu`] on the context itself.
+//! back into the slice. The GLU and GLUT calls are the trait's provided methods: they
+//! run [`minigl::glu`] and [`minigl::glut`] on the context itself, so Mesa receives
+//! the GL calls libGLU and freeglut would send it.
 
 use crate::{MesaContext, MesaError};
 use minigl::gl::types::*;
@@ -66,23 +68,8 @@ macro_rules! c_done {
     };
 }
 
-/// One `Gl` method: GLU helpers and glReadPixels by hand, everything else generated.
+/// One `Gl` method: glReadPixels by hand, everything else generated.
 macro_rules! mesa_method {
-    (glu_perspective $c:literal ($($p:ident : $k:ident $t:tt),*)) => {
-        fn glu_perspective(&mut self, $($p: minigl::gl_param_type!($k $t)),*) {
-            minigl::glu::perspective(self, $($p),*)
-        }
-    };
-    (glu_look_at $c:literal ($($p:ident : $k:ident $t:tt),*)) => {
-        fn glu_look_at(&mut self, $($p: minigl::gl_param_type!($k $t)),*) {
-            minigl::glu::look_at(self, $($p),*)
-        }
-    };
-    (glu_ortho2d $c:literal ($($p:ident : $k:ident $t:tt),*)) => {
-        fn glu_ortho2d(&mut self, $($p: minigl::gl_param_type!($k $t)),*) {
-            minigl::glu::ortho2d(self, $($p),*)
-        }
-    };
     (read_pixels $c:literal ($($p:ident : $k:ident $t:tt),*)) => {
         fn read_pixels(&mut self, $($p: minigl::gl_param_type!($k $t)),*) {
             self.read_pixels_guarded($($p),*)
@@ -115,10 +102,8 @@ macro_rules! mesa_method {
 
 macro_rules! define_mesa_gl {
     ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)?;)*) => {
-        /// The driver's entry point for every modelled GL function (`None` for the GLU
-        /// helpers, which minigl computes itself).
+        /// The driver's entry point for every modelled GL function.
         #[derive(Clone, Copy)]
-        #[allow(dead_code)] // the GLU fields stay None
         pub(crate) struct GlFns {
             $( pub(crate) $method: Option<unsafe extern "C" fn($(c_param!($kind $t)),*) $(-> $ret)?>, )*
         }
@@ -149,21 +134,21 @@ macro_rules! define_mesa_gl {
 
         impl Gl for MesaContext {
             $( mesa_method! { $method $cname ($($p : $kind $t),*) $(-> $ret)? } )*
+
+            fn utility_state(&mut self) -> &mut minigl::utility::UtilityState {
+                &mut self.utility
+            }
         }
     };
 }
 
 minigl::for_each_gl_function!(define_mesa_gl);
 
-/// Resolves one C name; GLU helpers are not loaded (`None`), a missing GL function is
-/// an error.
+/// Resolves one C name; a missing GL function is an error.
 fn load_entry(
     name: &'static str,
     lookup: &mut dyn FnMut(&'static str) -> Option<*const c_void>,
 ) -> Result<Option<*const c_void>, MesaError> {
-    if name.starts_with("glu") {
-        return Ok(None);
-    }
     match lookup(name) {
         Some(address) if !address.is_null() => Ok(Some(address)),
         _ => Err(MesaError::MissingEntryPoint { name }),

@@ -268,6 +268,8 @@ pub struct MesaContext {
     out_min: usize,
     /// Set when making the context current failed; calls are ignored from then on.
     failure: Option<MesaError>,
+    /// GLU's and GLUT's state for the `glu_*`/`glut_*` calls.
+    utility: minigl::utility::UtilityState,
     _not_send: PhantomData<*mut ()>,
 }
 
@@ -353,6 +355,7 @@ impl MesaContext {
             version,
             out_min: glfns::PAD,
             failure: None,
+            utility: minigl::utility::UtilityState::default(),
             _not_send: PhantomData,
         };
         let mut longest = glfns::PAD;

@@ -961,6 +961,7 @@ const FLOAT_CALLS: &[(&str, &str, bool)] = &[
     ("attribs", "glColor4fv {1 0.5 0 1}", true),
     ("attribs", "glColor3dv {1 0.5 0}", true),
     ("attribs", "glColor4dv {1 0.5 0 1}", true),
+    ("attribs", "glTexCoord2f 0.5 0.5", true),
     (
         "matrix",
         "glLoadMatrixf {1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1}",
@@ -994,6 +995,26 @@ const FLOAT_CALLS: &[(&str, &str, bool)] = &[
     ("projection", "gluPerspective 60 1 1 10", false),
     ("projection", "gluLookAt 0 0 1 0 0 0 0 1 0", false),
     ("projection", "gluOrtho2D -1 1 -1 1", false),
+    ("projection", "gluPickMatrix 8 8 16 16 {0 0 16 16}", false),
+    (
+        "glu",
+        "gluProject 0.5 0.5 0 {1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1} {1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1} {0 0 16 16}",
+        false,
+    ),
+    (
+        "glu",
+        "gluUnProject 4 4 0.5 {1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1} {1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1} {0 0 16 16}",
+        false,
+    ),
+    (
+        "glu",
+        "gluUnProject4 4 4 0.5 1 {1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1} {1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1} {0 0 16 16} 0 1",
+        false,
+    ),
+    ("glu", "gluSphere 1 0.5 6 4", false),
+    ("glu", "gluCylinder 1 0.5 0.25 0.5 6 2", false),
+    ("glu", "gluDisk 1 0.1 0.5 6 2", false),
+    ("glu", "gluPartialDisk 1 0.1 0.5 6 2 10 90", false),
     ("light", "glLightf GL_LIGHT0 GL_SPOT_EXPONENT 2", false),
     ("light", "glLightf GL_LIGHT0 GL_SPOT_CUTOFF 45", false),
     (
@@ -1201,6 +1222,10 @@ fn values() -> Vec<GenCase> {
             &format!("extreme/values/nonfinite-{group}"),
             &format!("NaN, +Inf and -Inf in each float argument of the {group} functions in turn, each call followed by glGetError; drawing with every write masked. GL 1.5 section 2.1.1: a non-finite argument has an unspecified result but must not interrupt the GL, so only the error flag is compared"),
         );
+        if group == "glu" {
+            // The quadric the GLU drawing calls use.
+            b.l("gluNewQuadric");
+        }
         for (_, line, in_begin) in FLOAT_CALLS.iter().filter(|(g, _, _)| *g == group) {
             let toks = tokens(line);
             for slot in float_slots(line) {

@@ -11,6 +11,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 mod extreme;
+mod glu;
 mod lecture;
 mod lighting;
 mod primitives;
@@ -290,6 +291,7 @@ pub fn generate(seed: u64) -> Vec<GenCase> {
     all.extend(state::cases());
     all.extend(extreme::cases());
     all.extend(lecture::cases());
+    all.extend(glu::cases());
     all
 }
 

@@ -1,5 +1,5 @@
-//! GLU's matrix helpers (`gluPerspective`, `gluLookAt`, `gluOrtho2D`), issued as the
-//! GL calls that SGI's reference GLU (the `libGLU` Mesa ships) makes, with its
+//! GLU's matrix helpers (`gluPerspective`, `gluLookAt`, `gluOrtho2D`,
+//! `gluPickMatrix`), issued as the GL calls that libGLU 9.0.2 makes, with its
 //! arithmetic and precision, so that minigl and Mesa receive identical matrices.
 
 use crate::Gl;
@@ -85,4 +85,28 @@ pub fn look_at<G: Gl + ?Sized>(
 /// `gluOrtho2D`: `glOrtho(left, right, bottom, top, -1, 1)`.
 pub fn ortho2d<G: Gl + ?Sized>(gl: &mut G, left: f64, right: f64, bottom: f64, top: f64) {
     gl.ortho(left, right, bottom, top, -1.0, 1.0);
+}
+
+/// `gluPickMatrix`: maps the `width` × `height` pick region centred on window
+/// position (`x`, `y`) of `viewport` onto the whole viewport, with `glTranslatef`
+/// then `glScalef` (arguments computed in double, passed as floats). Does nothing
+/// for a region of zero or negative size, as libGLU does.
+pub fn pick_matrix<G: Gl + ?Sized>(
+    gl: &mut G,
+    x: f64,
+    y: f64,
+    width: f64,
+    height: f64,
+    viewport: &[i32; 4],
+) {
+    if width <= 0.0 || height <= 0.0 {
+        return;
+    }
+    let [vx, vy, vw, vh] = viewport.map(f64::from);
+    gl.translatef(
+        ((vw - 2.0 * (x - vx)) / width) as f32,
+        ((vh - 2.0 * (y - vy)) / height) as f32,
+        0.0,
+    );
+    gl.scalef((vw / width) as f32, (vh / height) as f32, 1.0);
 }

@@ -1,0 +1,10 @@
+//! [`UtilityState`]: what the utility libraries, GLU and GLUT, keep between calls on
+//! one [`Gl`](crate::Gl). GL never sees it; every `Gl` holds one so that its
+//! `glu_*`/`glut_*` methods behave as the libraries do in a program of its own.
+
+/// GLU's quadrics by number (see [`crate::glu::Quadrics`]).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct UtilityState {
+    /// The quadrics `gluNewQuadric` handed out.
+    pub quadrics: crate::glu::Quadrics,
+}
