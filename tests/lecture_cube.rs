@@ -43,6 +43,12 @@ fn canonical(stream: &Stream) -> Vec<(String, Vec<u64>)> {
                     Arg::Float(v) => bits.push(f32_bits(*v)),
                     Arg::Array(vs) => bits.extend(vs.iter().map(|v| f32_bits(*v))),
                     Arg::Out(n) => bits.push(*n as u64),
+                    Arg::Memory(m) => bits.extend(m.bytes().iter().map(|&b| u64::from(b))),
+                    Arg::Memories(ms) => {
+                        for m in ms {
+                            bits.extend(m.bytes().iter().map(|&b| u64::from(b)));
+                        }
+                    }
                 }
             }
             (c.func.name.to_string(), bits)

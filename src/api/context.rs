@@ -2,7 +2,10 @@
 //! context itself, errors, and `glBegin`/`glEnd` with vertex specification (GL 1.5
 //! section 2.6); each other group of GL calls lives in its own file of this module.
 
+use super::display_list::DisplayLists;
+use super::immediate::{Cut, Immediate};
 use super::state::State;
+use super::vertex_array::ClientState;
 use crate::framebuffer::{Framebuffer, MAX_VIEWPORT_DIM};
 use crate::gl::*;
 use crate::pipeline::{self, vertex::Vertex, vertex::VertexSetup};
@@ -65,6 +68,29 @@ impl std::fmt::Display for Unmodelled {
 
 impl std::error::Error for Unmodelled {}
 
+/// A draw that would read past the end of its client memory (a vertex array, the
+/// indices or the list names): it draws nothing and sets `GL_INVALID_OPERATION`; the
+/// first one is kept and reported by [`Context::memory_error`].
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct MemoryError {
+    /// The GL function called.
+    pub function: &'static str,
+    /// What it would have read.
+    pub detail: String,
+}
+
+impl std::fmt::Display for MemoryError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{} reads past the end of its client memory: {}",
+            self.function, self.detail
+        )
+    }
+}
+
+impl std::error::Error for MemoryError {}
+
 /// An OpenGL 1.x context rendering into its own RGBA8 + 24-bit depth framebuffer.
 ///
 /// All GL calls are methods of the [`Gl`](crate::Gl) trait, named as in C without the
@@ -92,7 +118,15 @@ pub struct Context {
     pub(crate) error: GLenum,
     /// `Some(mode)` between `glBegin` and `glEnd`.
     pub(crate) begin_mode: Option<GLenum>,
+    /// The open primitive's current piece (see [`super::immediate`]).
     pub(crate) vertices: Vec<Vertex>,
+    /// Where Mesa's immediate-mode buffer cuts long primitives.
+    pub(crate) imm: Immediate,
+    /// Vertex arrays and the client attribute stack.
+    pub(crate) client: ClientState,
+    /// Display lists.
+    pub(crate) lists: DisplayLists,
+    pub(crate) memory_error: Option<MemoryError>,
     /// Resolved per-vertex state, rebuilt after any state change.
     pub(crate) vertex_setup: Option<VertexSetup>,
     pub(crate) unmodelled: Option<Unmodelled>,
@@ -102,10 +136,6 @@ pub struct Context {
     pub(crate) profile: crate::profile::Profile,
     pub(crate) threads: usize,
 }
-
-/// Most vertices one `glBegin`/`glEnd` may hold (about 1.2 GiB of vertex data);
-/// more sets `GL_OUT_OF_MEMORY` and the primitive is not drawn.
-pub const MAX_VERTICES_PER_PRIMITIVE: usize = 1 << 24;
 
 impl Context {
     /// A context with a `width` × `height` framebuffer, all zero colour and depth 1.0,
@@ -123,6 +153,10 @@ impl Context {
             error: GL_NO_ERROR,
             begin_mode: None,
             vertices: Vec::new(),
+            imm: Immediate::default(),
+            client: ClientState::default(),
+            lists: DisplayLists::default(),
+            memory_error: None,
             vertex_setup: None,
             unmodelled: None,
             unmodelled_caps: Vec::new(),
@@ -165,6 +199,16 @@ impl Context {
     /// The first use of a GL feature outside the modelled subset, if any.
     pub fn unmodelled(&self) -> Option<&Unmodelled> {
         self.unmodelled.as_ref()
+    }
+
+    /// True between `glBegin` and `glEnd`.
+    pub fn inside_begin_end_state(&self) -> bool {
+        self.begin_mode.is_some()
+    }
+
+    /// The first draw that would have read past the end of its client memory, if any.
+    pub fn memory_error(&self) -> Option<&MemoryError> {
+        self.memory_error.as_ref()
     }
 
     /// The GL state (read-only), for tools and tests.
@@ -212,6 +256,7 @@ impl Context {
         }
         self.begin_mode = Some(mode);
         self.vertices.clear();
+        self.imm.begin(mode);
     }
 
     pub(crate) fn end_impl(&mut self) {
@@ -219,32 +264,79 @@ impl Context {
             self.set_error(GL_INVALID_OPERATION);
             return;
         };
-        let verts = std::mem::take(&mut self.vertices);
-        if verts.len() > MAX_VERTICES_PER_PRIMITIVE {
-            self.set_error(GL_OUT_OF_MEMORY);
+        let loop_tail = self.imm.end();
+        let mut verts = std::mem::take(&mut self.vertices);
+        if loop_tail {
+            // The last piece of a cut line loop: a strip from the piece's second vertex
+            // back to the loop's first (vbo_exec_End).
+            if let Some(&first) = verts.first() {
+                verts.push(first);
+            }
+            self.draw_piece(GL_LINE_STRIP, &verts[1.min(verts.len())..]);
         } else {
-            let ds = self.draw_state();
-            pipeline::draw(&mut self.fb, &ds, mode, &verts);
+            self.draw_piece(mode, &verts);
         }
         self.vertices = verts;
         self.vertices.clear();
     }
 
-    /// `glVertex4f`: runs the per-vertex stage with the current colour and normal.
-    pub(crate) fn vertex_impl(&mut self, x: f32, y: f32, z: f32, w: f32) {
+    /// Draws one piece of a primitive: one draw of the pipeline.
+    fn draw_piece(&mut self, mode: GLenum, verts: &[Vertex]) {
+        if verts.is_empty() {
+            return;
+        }
+        let ds = self.draw_state();
+        pipeline::draw(&mut self.fb, &ds, mode, verts);
+    }
+
+    /// Draws the open primitive's piece as `cut` says and keeps the vertices it carries.
+    fn apply_cut(&mut self, cut: Cut) {
+        let verts = std::mem::take(&mut self.vertices);
+        let end = (cut.start + cut.count).min(verts.len());
+        self.draw_piece(cut.mode, &verts[cut.start.min(end)..end]);
+        let mut next = verts;
+        let keep = cut.carry.indices(next.len());
+        for (k, &i) in keep.iter().enumerate() {
+            next[k] = next[i];
+        }
+        next.truncate(keep.len());
+        self.vertices = next;
+    }
+
+    /// A vertex attribute other than the position was set with `n` components.
+    pub(crate) fn note_attr(&mut self, slot: usize, n: u32) {
+        if let Some(cut) = self.imm.attr(slot, n, self.vertices.len()) {
+            self.apply_cut(cut);
+        }
+    }
+
+    /// The per-vertex stage for object position `p` with the current colour and normal.
+    pub(crate) fn process_vertex(&mut self, p: [f32; 4]) -> Vertex {
+        if self.vertex_setup.is_none() {
+            self.vertex_setup = Some(self.resolve_vertex_setup());
+        }
+        let setup = self.vertex_setup.as_ref().expect("just resolved");
+        setup.process(p, self.state.color, self.state.normal)
+    }
+
+    /// `glVertex` with `size` components given: runs the per-vertex stage with the
+    /// current colour and normal; a full buffer draws the piece so far.
+    pub(crate) fn vertex_impl(&mut self, x: f32, y: f32, z: f32, w: f32, size: u32) {
         if self.begin_mode.is_none() {
             // GL 1.5 section 2.7: a vertex outside Begin/End has undefined effect; minigl,
             // like Mesa, ignores it without an error.
             return;
         }
-        if self.vertices.len() > MAX_VERTICES_PER_PRIMITIVE {
-            return;
+        let (before, full) = self.imm.vertex(size, self.vertices.len());
+        if let Some(cut) = before {
+            self.apply_cut(cut);
         }
-        if self.vertex_setup.is_none() {
-            self.vertex_setup = Some(self.resolve_vertex_setup());
-        }
-        let setup = self.vertex_setup.as_ref().expect("just resolved");
-        let v = setup.process([x, y, z, w], self.state.color, self.state.normal);
+        let v = self.process_vertex([x, y, z, w]);
         self.vertices.push(v);
+        if full {
+            if let Some(cut) = self.imm.full(self.vertices.len()) {
+                self.apply_cut(cut);
+            }
+        }
     }
 }

@@ -2,8 +2,10 @@
 //! trait, the recorder and the Mesa replayer.
 //!
 //! Each entry is `method "glName" (param: KIND TYPE, ...) -> RET;` where KIND is
-//! `val` (a scalar passed by value), `in` (a `const T *` array, `&[T]` in Rust) or
-//! `out` (a `T *` result array, `&mut [T]` in Rust). `for_each_gl_function!(m)`
+//! `val` (a scalar passed by value), `in` (a `const T *` array, `&[T]` in Rust),
+//! `out` (a `T *` result array, `&mut [T]` in Rust), `mem` (a `const GLvoid *` that GL
+//! reads as client memory, [`&ClientMemory`](crate::gl::ClientMemory) in Rust) or `mems`
+//! (`const GLvoid *const *`, `&[ClientMemory]`). `for_each_gl_function!(m)`
 //! calls the macro `m!` once with the whole list, so every consumer sees the same
 //! functions with the same C types, in the same order as
 //! [`SIGNATURES`](crate::glt::SIGNATURES).
@@ -61,6 +63,24 @@ macro_rules! for_each_gl_function {
             color4dv "glColor4dv" (v: in [GLdouble; 4]);
             color3ubv "glColor3ubv" (v: in [GLubyte; 3]);
             color4ubv "glColor4ubv" (v: in [GLubyte; 4]);
+            edge_flag "glEdgeFlag" (flag: val GLboolean);
+            edge_flagv "glEdgeFlagv" (flag: in [GLboolean; 1]);
+            vertex_pointer "glVertexPointer" (size: val GLint, ty: val GLenum, stride: val GLsizei, pointer: mem ClientMemory);
+            normal_pointer "glNormalPointer" (ty: val GLenum, stride: val GLsizei, pointer: mem ClientMemory);
+            color_pointer "glColorPointer" (size: val GLint, ty: val GLenum, stride: val GLsizei, pointer: mem ClientMemory);
+            edge_flag_pointer "glEdgeFlagPointer" (stride: val GLsizei, pointer: mem ClientMemory);
+            tex_coord_pointer "glTexCoordPointer" (size: val GLint, ty: val GLenum, stride: val GLsizei, pointer: mem ClientMemory);
+            enable_client_state "glEnableClientState" (array: val GLenum);
+            disable_client_state "glDisableClientState" (array: val GLenum);
+            array_element "glArrayElement" (i: val GLint);
+            draw_arrays "glDrawArrays" (mode: val GLenum, first: val GLint, count: val GLsizei);
+            draw_elements "glDrawElements" (mode: val GLenum, count: val GLsizei, ty: val GLenum, indices: mem ClientMemory);
+            draw_range_elements "glDrawRangeElements" (mode: val GLenum, start: val GLuint, end: val GLuint, count: val GLsizei, ty: val GLenum, indices: mem ClientMemory);
+            multi_draw_arrays "glMultiDrawArrays" (mode: val GLenum, first: in [GLint], count: in [GLsizei], drawcount: val GLsizei);
+            multi_draw_elements "glMultiDrawElements" (mode: val GLenum, count: in [GLsizei], ty: val GLenum, indices: mems ClientMemory, drawcount: val GLsizei);
+            interleaved_arrays "glInterleavedArrays" (format: val GLenum, stride: val GLsizei, pointer: mem ClientMemory);
+            push_client_attrib "glPushClientAttrib" (mask: val GLbitfield);
+            pop_client_attrib "glPopClientAttrib" ();
             matrix_mode "glMatrixMode" (mode: val GLenum);
             load_identity "glLoadIdentity" ();
             load_matrixf "glLoadMatrixf" (m: in [GLfloat; 16]);
@@ -110,6 +130,14 @@ macro_rules! for_each_gl_function {
             clear_color "glClearColor" (r: val GLclampf, g: val GLclampf, b: val GLclampf, a: val GLclampf);
             clear_depth "glClearDepth" (depth: val GLclampd);
             read_pixels "glReadPixels" (x: val GLint, y: val GLint, width: val GLsizei, height: val GLsizei, format: val GLenum, ty: val GLenum, pixels: out [GLubyte]);
+            new_list "glNewList" (list: val GLuint, mode: val GLenum);
+            end_list "glEndList" ();
+            call_list "glCallList" (list: val GLuint);
+            call_lists "glCallLists" (n: val GLsizei, ty: val GLenum, lists: mem ClientMemory);
+            list_base "glListBase" (base: val GLuint);
+            gen_lists "glGenLists" (range: val GLsizei) -> GLuint;
+            delete_lists "glDeleteLists" (list: val GLuint, range: val GLsizei);
+            is_list "glIsList" (list: val GLuint) -> GLboolean;
             flush "glFlush" ();
             finish "glFinish" ();
             enable "glEnable" (cap: val GLenum);
@@ -149,6 +177,12 @@ macro_rules! gl_param_type {
     (out [$t:ty]) => {
         &mut [$t]
     };
+    (mem $t:ident) => {
+        &$crate::gl::ClientMemory
+    };
+    (mems $t:ident) => {
+        &[$crate::gl::ClientMemory]
+    };
 }
 
 macro_rules! define_gl_trait {
@@ -160,6 +194,14 @@ macro_rules! define_gl_trait {
         /// the Mesa replayer (crate `minigl-mesa`), so one program drives all three.
         /// A GL error sets the error flag read by `get_error`, exactly as GL does;
         /// an array shorter than the function reads is `GL_INVALID_VALUE`.
+        ///
+        /// Client memory (vertex arrays, `glDrawElements`' indices, `glCallLists`' names)
+        /// is passed as [`ClientMemory`](crate::gl::ClientMemory): an immutable block the
+        /// implementation keeps alive while its state points at it. GL reads the arrays
+        /// when it draws (GL 1.5 section 2.8), so a caller that holds C pointers copies the
+        /// bytes a draw reads into blocks and sets the pointers again before each draw; a
+        /// draw that would read past the end of a block (or from an enabled array without
+        /// one) draws nothing and sets `GL_INVALID_OPERATION`.
         #[allow(clippy::too_many_arguments)]
         pub trait Gl {
             $(

@@ -1,12 +1,14 @@
-//! `impl Gl for Context`: each GL entry point converts its arguments as GL 1.5 Table 2.9
-//! and section 2.14 define and calls the context's implementation of that concept.
+//! `impl Exec for Context`: each GL entry point converts its arguments as GL 1.5 Table 2.9
+//! and section 2.14 define and calls the context's implementation of that concept
+//! ([`super::dispatch`] compiles display lists before this runs).
 
 use super::context::Context;
+use super::dispatch::Exec;
+use super::immediate::{material_slot, Attr};
 use super::query::GetValue;
 use crate::gl::*;
-use crate::glt::pname_count;
+use crate::glt::{pname_count, Arg};
 use crate::math::Mat4;
-use crate::Gl;
 
 /// GL 1.5 Table 2.9: signed byte, short and int to [-1, 1] (`(2c + 1) / (2^b - 1)`),
 /// multiplied by the reciprocal in single precision as Mesa's conversion macros do.
@@ -28,15 +30,144 @@ fn mat_f64(m: &[f64; 16]) -> Mat4 {
 }
 
 impl Context {
-    fn color_impl(&mut self, c: [f32; 4]) {
+    /// `glColor` with `size` components given (3 or 4).
+    pub(crate) fn color_attr(&mut self, c: [f32; 4], size: u32) {
+        self.note_attr(Attr::Color as usize, size);
         self.state.color = c;
         if self.state.lighting.color_material {
             self.apply_color_material();
         }
     }
 
+    fn color_impl(&mut self, c: [f32; 4]) {
+        self.color_attr(c, 4);
+    }
+
+    fn color3_impl(&mut self, c: [f32; 3]) {
+        self.color_attr([c[0], c[1], c[2], 1.0], 3);
+    }
+
     fn normal_impl(&mut self, n: [f32; 3]) {
-        self.state.normal = n;
+        self.normal_attr(n);
+    }
+
+    /// `glEdgeFlag` (GL 1.5 section 2.6.2): the current edge flag.
+    pub(crate) fn edge_flag_impl(&mut self, flag: bool) {
+        self.note_attr(Attr::EdgeFlag as usize, 1);
+        self.state.edge_flag = flag;
+    }
+
+    /// The immediate-mode buffer sees a `glMaterial` as vertex attributes: one per face
+    /// and parameter that the call sets (those `GL_COLOR_MATERIAL` tracks are skipped).
+    fn material_attrs(&mut self, face: GLenum, pname: GLenum) {
+        let faces: &[usize] = match face {
+            GL_FRONT => &[0],
+            GL_BACK => &[1],
+            GL_FRONT_AND_BACK => &[0, 1],
+            _ => return,
+        };
+        let pnames: &[GLenum] = match pname {
+            GL_AMBIENT_AND_DIFFUSE => &[GL_AMBIENT, GL_DIFFUSE],
+            GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_EMISSION | GL_SHININESS
+            | GL_COLOR_INDEXES => std::slice::from_ref(&pname),
+            _ => return,
+        };
+        let lm = &self.state.lighting;
+        let tracked = |p: GLenum, f: usize| {
+            lm.color_material
+                && (lm.color_material_mode == p
+                    || (lm.color_material_mode == GL_AMBIENT_AND_DIFFUSE
+                        && (p == GL_AMBIENT || p == GL_DIFFUSE)))
+                && match lm.color_material_face {
+                    GL_FRONT => f == 0,
+                    GL_BACK => f == 1,
+                    _ => true,
+                }
+        };
+        let mut slots = Vec::new();
+        for &f in faces {
+            for &p in pnames {
+                if !tracked(p, f) {
+                    slots.extend(material_slot(p, f));
+                }
+            }
+        }
+        for (slot, n) in slots {
+            self.note_attr(slot, n);
+        }
+    }
+
+    /// The calls a display list compiles for an array draw, executed too in
+    /// `GL_COMPILE_AND_EXECUTE` mode. An invalid draw is compiled as itself, so that its
+    /// error is raised when the list executes.
+    fn compile_draw(&mut self, raw: crate::glt::Call, calls: Option<Vec<crate::glt::Call>>) {
+        let calls = calls.unwrap_or_else(|| vec![raw]);
+        let execute = self.lists.executes();
+        for c in &calls {
+            self.lists.compile(c.clone());
+        }
+        if execute {
+            self.lists.depth_enter();
+            for c in &calls {
+                crate::glt::replay_call(c, self);
+            }
+            self.lists.depth_leave();
+        }
+    }
+
+    /// Compiles a `glDrawElements` or `glDrawRangeElements`.
+    fn compile_elements(
+        &mut self,
+        raw: crate::glt::Call,
+        mode: GLenum,
+        count: i32,
+        ty: GLenum,
+        indices: &ClientMemory,
+    ) {
+        match Self::valid_elements(mode, count, ty, indices) {
+            Some(idx) => {
+                let name = raw.func.name;
+                if let Some(calls) = self.draw_calls(name, mode, &idx) {
+                    self.compile_draw(raw, Some(calls));
+                }
+            }
+            None => self.compile_draw(raw, None),
+        }
+    }
+
+    /// The indices of `count` elements from `first`, if the draw is valid.
+    fn valid_range(mode: GLenum, first: i32, count: i32) -> Option<Vec<u32>> {
+        (mode <= GL_POLYGON && count >= 0 && first >= 0)
+            .then(|| (first as u32..(first as u32).saturating_add(count as u32)).collect())
+    }
+
+    /// The indices a valid `glDrawElements` reads, if the draw is valid.
+    fn valid_elements(
+        mode: GLenum,
+        count: i32,
+        ty: GLenum,
+        block: &ClientMemory,
+    ) -> Option<Vec<u32>> {
+        let size = match ty {
+            GL_UNSIGNED_BYTE => 1,
+            GL_UNSIGNED_SHORT => 2,
+            GL_UNSIGNED_INT => 4,
+            _ => return None,
+        };
+        if mode > GL_POLYGON || count < 0 {
+            return None;
+        }
+        let bytes = block.get(0, count as usize * size)?;
+        Some(
+            bytes
+                .chunks_exact(size)
+                .map(|c| match size {
+                    1 => u32::from(c[0]),
+                    2 => u32::from(u16::from_ne_bytes([c[0], c[1]])),
+                    _ => u32::from_ne_bytes([c[0], c[1], c[2], c[3]]),
+                })
+                .collect(),
+        )
     }
 
     /// Checks that a `…v` array holds the values `pname` needs; `GL_INVALID_VALUE` if not
@@ -93,7 +224,7 @@ fn light_ints(pname: GLenum, p: &[i32]) -> Vec<f32> {
         .collect()
 }
 
-impl Gl for Context {
+impl Exec for Context {
     fn begin(&mut self, mode: GLenum) {
         self.begin_impl(mode);
     }
@@ -101,40 +232,40 @@ impl Gl for Context {
         self.end_impl();
     }
     fn vertex2f(&mut self, x: f32, y: f32) {
-        self.vertex_impl(x, y, 0.0, 1.0);
+        self.vertex_impl(x, y, 0.0, 1.0, 2);
     }
     fn vertex3f(&mut self, x: f32, y: f32, z: f32) {
-        self.vertex_impl(x, y, z, 1.0);
+        self.vertex_impl(x, y, z, 1.0, 3);
     }
     fn vertex4f(&mut self, x: f32, y: f32, z: f32, w: f32) {
-        self.vertex_impl(x, y, z, w);
+        self.vertex_impl(x, y, z, w, 4);
     }
     fn vertex2d(&mut self, x: f64, y: f64) {
-        self.vertex_impl(x as f32, y as f32, 0.0, 1.0);
+        self.vertex_impl(x as f32, y as f32, 0.0, 1.0, 2);
     }
     fn vertex3d(&mut self, x: f64, y: f64, z: f64) {
-        self.vertex_impl(x as f32, y as f32, z as f32, 1.0);
+        self.vertex_impl(x as f32, y as f32, z as f32, 1.0, 3);
     }
     fn vertex4d(&mut self, x: f64, y: f64, z: f64, w: f64) {
-        self.vertex_impl(x as f32, y as f32, z as f32, w as f32);
+        self.vertex_impl(x as f32, y as f32, z as f32, w as f32, 4);
     }
     fn vertex2i(&mut self, x: i32, y: i32) {
-        self.vertex_impl(x as f32, y as f32, 0.0, 1.0);
+        self.vertex_impl(x as f32, y as f32, 0.0, 1.0, 2);
     }
     fn vertex3i(&mut self, x: i32, y: i32, z: i32) {
-        self.vertex_impl(x as f32, y as f32, z as f32, 1.0);
+        self.vertex_impl(x as f32, y as f32, z as f32, 1.0, 3);
     }
     fn vertex4i(&mut self, x: i32, y: i32, z: i32, w: i32) {
-        self.vertex_impl(x as f32, y as f32, z as f32, w as f32);
+        self.vertex_impl(x as f32, y as f32, z as f32, w as f32, 4);
     }
     fn vertex2s(&mut self, x: i16, y: i16) {
-        self.vertex_impl(f32::from(x), f32::from(y), 0.0, 1.0);
+        self.vertex_impl(f32::from(x), f32::from(y), 0.0, 1.0, 2);
     }
     fn vertex3s(&mut self, x: i16, y: i16, z: i16) {
-        self.vertex_impl(f32::from(x), f32::from(y), f32::from(z), 1.0);
+        self.vertex_impl(f32::from(x), f32::from(y), f32::from(z), 1.0, 3);
     }
     fn vertex4s(&mut self, x: i16, y: i16, z: i16, w: i16) {
-        self.vertex_impl(f32::from(x), f32::from(y), f32::from(z), f32::from(w));
+        self.vertex_impl(f32::from(x), f32::from(y), f32::from(z), f32::from(w), 4);
     }
     fn vertex2fv(&mut self, v: &[f32; 2]) {
         self.vertex2f(v[0], v[1]);
@@ -203,19 +334,19 @@ impl Gl for Context {
         self.normal3i(v[0], v[1], v[2]);
     }
     fn color3f(&mut self, r: f32, g: f32, b: f32) {
-        self.color_impl([r, g, b, 1.0]);
+        self.color3_impl([r, g, b]);
     }
     fn color4f(&mut self, r: f32, g: f32, b: f32, a: f32) {
         self.color_impl([r, g, b, a]);
     }
     fn color3d(&mut self, r: f64, g: f64, b: f64) {
-        self.color_impl([r as f32, g as f32, b as f32, 1.0]);
+        self.color3_impl([r as f32, g as f32, b as f32]);
     }
     fn color4d(&mut self, r: f64, g: f64, b: f64, a: f64) {
         self.color_impl([r as f32, g as f32, b as f32, a as f32]);
     }
     fn color3ub(&mut self, r: u8, g: u8, b: u8) {
-        self.color_impl([ubyte_to_float(r), ubyte_to_float(g), ubyte_to_float(b), 1.0]);
+        self.color3_impl([ubyte_to_float(r), ubyte_to_float(g), ubyte_to_float(b)]);
     }
     fn color4ub(&mut self, r: u8, g: u8, b: u8, a: u8) {
         self.color_impl([
@@ -345,6 +476,7 @@ impl Gl for Context {
             self.set_error(GL_INVALID_ENUM);
             return;
         }
+        self.material_attrs(face, pname);
         self.material_impl(face, pname, &[param]);
     }
     fn materiali(&mut self, face: GLenum, pname: GLenum, param: i32) {
@@ -352,11 +484,13 @@ impl Gl for Context {
     }
     fn materialfv(&mut self, face: GLenum, pname: GLenum, params: &[f32]) {
         if self.array_ok("glMaterialfv", pname, params.len()) {
+            self.material_attrs(face, pname);
             self.material_impl(face, pname, params);
         }
     }
     fn materialiv(&mut self, face: GLenum, pname: GLenum, params: &[i32]) {
         if self.array_ok("glMaterialiv", pname, params.len()) {
+            self.material_attrs(face, pname);
             self.material_impl(face, pname, &light_ints(pname, params));
         }
     }
@@ -474,6 +608,206 @@ impl Gl for Context {
         if let Some(v) = self.get_clip_plane_impl(plane) {
             *equation = v;
         }
+    }
+    fn edge_flag(&mut self, flag: GLboolean) {
+        self.edge_flag_impl(flag != 0);
+    }
+    fn edge_flagv(&mut self, flag: &[GLboolean; 1]) {
+        self.edge_flag_impl(flag[0] != 0);
+    }
+    fn vertex_pointer(&mut self, size: GLint, ty: GLenum, stride: GLsizei, pointer: &ClientMemory) {
+        self.vertex_pointer_impl(size, ty, stride, pointer);
+    }
+    fn normal_pointer(&mut self, ty: GLenum, stride: GLsizei, pointer: &ClientMemory) {
+        self.normal_pointer_impl(ty, stride, pointer);
+    }
+    fn color_pointer(&mut self, size: GLint, ty: GLenum, stride: GLsizei, pointer: &ClientMemory) {
+        self.color_pointer_impl(size, ty, stride, pointer);
+    }
+    fn edge_flag_pointer(&mut self, stride: GLsizei, pointer: &ClientMemory) {
+        self.edge_flag_pointer_impl(stride, pointer);
+    }
+    fn tex_coord_pointer(
+        &mut self,
+        size: GLint,
+        ty: GLenum,
+        stride: GLsizei,
+        pointer: &ClientMemory,
+    ) {
+        self.tex_coord_pointer_impl(size, ty, stride, pointer);
+    }
+    fn enable_client_state(&mut self, array: GLenum) {
+        self.client_state_impl(array, true);
+    }
+    fn disable_client_state(&mut self, array: GLenum) {
+        self.client_state_impl(array, false);
+    }
+    fn array_element(&mut self, i: GLint) {
+        if self.lists.recording() {
+            let raw = crate::glt::make_call("glArrayElement", vec![Arg::Int(i64::from(i))]);
+            let mut calls = Vec::new();
+            let ok = i >= 0 && self.element_calls("glArrayElement", i as usize, &mut calls);
+            if ok || i < 0 {
+                self.compile_draw(raw.expect("modelled"), ok.then_some(calls));
+            }
+            return;
+        }
+        self.array_element_impl(i);
+    }
+    fn draw_arrays(&mut self, mode: GLenum, first: GLint, count: GLsizei) {
+        if self.lists.recording() {
+            let args = vec![
+                Arg::Int(i64::from(mode)),
+                Arg::Int(i64::from(first)),
+                Arg::Int(i64::from(count)),
+            ];
+            let raw = crate::glt::make_call("glDrawArrays", args).expect("modelled");
+            match Self::valid_range(mode, first, count) {
+                Some(idx) => {
+                    if let Some(calls) = self.draw_calls("glDrawArrays", mode, &idx) {
+                        self.compile_draw(raw, Some(calls));
+                    }
+                }
+                None => self.compile_draw(raw, None),
+            }
+            return;
+        }
+        self.draw_arrays_impl(mode, first, count);
+    }
+    fn draw_elements(&mut self, mode: GLenum, count: GLsizei, ty: GLenum, indices: &ClientMemory) {
+        if self.lists.recording() {
+            let args = vec![
+                Arg::Int(i64::from(mode)),
+                Arg::Int(i64::from(count)),
+                Arg::Int(i64::from(ty)),
+                Arg::Memory(indices.clone()),
+            ];
+            let raw = crate::glt::make_call("glDrawElements", args).expect("modelled");
+            self.compile_elements(raw, mode, count, ty, indices);
+            return;
+        }
+        self.draw_elements_impl("glDrawElements", mode, count, ty, indices, None);
+    }
+    fn draw_range_elements(
+        &mut self,
+        mode: GLenum,
+        start: GLuint,
+        end: GLuint,
+        count: GLsizei,
+        ty: GLenum,
+        indices: &ClientMemory,
+    ) {
+        if self.lists.recording() {
+            let args = vec![
+                Arg::Int(i64::from(mode)),
+                Arg::Int(i64::from(start)),
+                Arg::Int(i64::from(end)),
+                Arg::Int(i64::from(count)),
+                Arg::Int(i64::from(ty)),
+                Arg::Memory(indices.clone()),
+            ];
+            let raw = crate::glt::make_call("glDrawRangeElements", args).expect("modelled");
+            if end < start {
+                self.compile_draw(raw, None);
+            } else {
+                self.compile_elements(raw, mode, count, ty, indices);
+            }
+            return;
+        }
+        self.draw_range_elements_impl(mode, start, end, count, ty, indices);
+    }
+    fn multi_draw_arrays(
+        &mut self,
+        mode: GLenum,
+        first: &[GLint],
+        count: &[GLsizei],
+        drawcount: GLsizei,
+    ) {
+        if self.lists.recording() && drawcount >= 0 {
+            let n = drawcount as usize;
+            if first.len() >= n && count.len() >= n && count[..n].iter().all(|&c| c >= 0) {
+                for k in 0..n {
+                    self.draw_arrays(mode, first[k], count[k]);
+                }
+                return;
+            }
+        }
+        if self.lists.recording() {
+            let args = vec![
+                Arg::Int(i64::from(mode)),
+                Arg::Array(first.iter().map(|&v| f64::from(v)).collect()),
+                Arg::Array(count.iter().map(|&v| f64::from(v)).collect()),
+                Arg::Int(i64::from(drawcount)),
+            ];
+            let raw = crate::glt::make_call("glMultiDrawArrays", args).expect("modelled");
+            self.compile_draw(raw, None);
+            return;
+        }
+        self.multi_draw_arrays_impl(mode, first, count, drawcount);
+    }
+    fn multi_draw_elements(
+        &mut self,
+        mode: GLenum,
+        count: &[GLsizei],
+        ty: GLenum,
+        indices: &[ClientMemory],
+        drawcount: GLsizei,
+    ) {
+        if self.lists.recording() && drawcount >= 0 {
+            let n = drawcount as usize;
+            if count.len() >= n && indices.len() >= n && count[..n].iter().all(|&c| c >= 0) {
+                for k in 0..n {
+                    self.draw_elements(mode, count[k], ty, &indices[k]);
+                }
+                return;
+            }
+        }
+        if self.lists.recording() {
+            let args = vec![
+                Arg::Int(i64::from(mode)),
+                Arg::Array(count.iter().map(|&v| f64::from(v)).collect()),
+                Arg::Int(i64::from(ty)),
+                Arg::Memories(indices.to_vec()),
+                Arg::Int(i64::from(drawcount)),
+            ];
+            let raw = crate::glt::make_call("glMultiDrawElements", args).expect("modelled");
+            self.compile_draw(raw, None);
+            return;
+        }
+        self.multi_draw_elements_impl(mode, count, ty, indices, drawcount);
+    }
+    fn interleaved_arrays(&mut self, format: GLenum, stride: GLsizei, pointer: &ClientMemory) {
+        self.interleaved_arrays_impl(format, stride, pointer);
+    }
+    fn push_client_attrib(&mut self, mask: GLbitfield) {
+        self.push_client_attrib_impl(mask);
+    }
+    fn pop_client_attrib(&mut self) {
+        self.pop_client_attrib_impl();
+    }
+    fn new_list(&mut self, list: GLuint, mode: GLenum) {
+        self.new_list_impl(list, mode);
+    }
+    fn end_list(&mut self) {
+        self.end_list_impl();
+    }
+    fn call_list(&mut self, list: GLuint) {
+        self.call_list_impl(list);
+    }
+    fn call_lists(&mut self, n: GLsizei, ty: GLenum, lists: &ClientMemory) {
+        self.call_lists_impl(n, ty, lists);
+    }
+    fn list_base(&mut self, base: GLuint) {
+        self.list_base_impl(base);
+    }
+    fn gen_lists(&mut self, range: GLsizei) -> GLuint {
+        self.gen_lists_impl(range)
+    }
+    fn delete_lists(&mut self, list: GLuint, range: GLsizei) {
+        self.delete_lists_impl(list, range);
+    }
+    fn is_list(&mut self, list: GLuint) -> GLboolean {
+        GLboolean::from(self.is_list_impl(list))
     }
     fn glu_perspective(&mut self, fovy: f64, aspect: f64, near: f64, far: f64) {
         crate::glu::perspective(self, fovy, aspect, near, far);

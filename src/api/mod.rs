@@ -6,12 +6,19 @@
 //! - [`lighting`]: lights, light model, materials (section 2.14)
 //! - [`raster_state`]: rasterization and fragment state, `glClear` (chapters 3-4)
 //! - [`query`]: enables and `glGet*` (chapter 6)
+//! - [`vertex_array`], [`array_draw`]: vertex arrays and drawing from them (section 2.8)
+//! - [`display_list`]: display lists (section 5.4); [`dispatch`] compiles calls into them
+//! - [`immediate`]: where Mesa's immediate-mode buffer cuts long primitives
 //! - [`resolve`]: GL state → the pipeline's per-draw inputs
 //! - [`rust_api`]: GL errors as `Result`, typed primitives, saving PNGs
 
+pub mod array_draw;
 pub mod context;
+mod dispatch;
+pub mod display_list;
 pub mod functions;
 mod gl_impl;
+pub mod immediate;
 pub mod lighting;
 pub mod query;
 pub mod raster_state;
@@ -19,7 +26,8 @@ pub mod resolve;
 pub mod rust_api;
 pub mod state;
 pub mod transform;
+pub mod vertex_array;
 
-pub use context::{Context, ContextError, Unmodelled};
+pub use context::{Context, ContextError, MemoryError, Unmodelled};
 pub use functions::Gl;
 pub use rust_api::{GlError, Primitive};

@@ -176,6 +176,9 @@ impl Context {
         if UNMODELLED_CAPS.contains(&cap) {
             return self.unmodelled_caps.contains(&cap);
         }
+        if let Some(on) = self.client_enabled(cap) {
+            return on;
+        }
         match self.cap_flag(cap) {
             Some(flag) => *flag,
             None => {
@@ -250,7 +253,11 @@ impl Context {
             GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => i(8),
             GL_DEPTH_BITS => i(24),
             GL_POINT_SIZE_RANGE | GL_LINE_WIDTH_RANGE => GetValue::Float(vec![1.0, 255.0]),
+            GL_EDGE_FLAG => GetValue::Bool(vec![st.edge_flag]),
             _ => {
+                if let Some(v) = self.get_client(pname).or_else(|| self.get_list_state(pname)) {
+                    return Some(v);
+                }
                 // Capabilities are queryable through glGet too (GL 1.5 section 6.1.1).
                 let on = self.is_enabled_query(pname);
                 match on {

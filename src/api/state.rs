@@ -136,6 +136,8 @@ pub struct State {
     pub color: [f32; 4],
     /// `GL_CURRENT_NORMAL`.
     pub normal: [f32; 3],
+    /// Current edge flag (`glEdgeFlag`, GL 1.5 section 2.6.2).
+    pub edge_flag: bool,
     /// Lights, materials, light model.
     pub lighting: LightingState,
     /// `GL_SHADE_MODEL`: `GL_FLAT`, `GL_SMOOTH` or `GL_PHONG_WIN`.
@@ -201,6 +203,7 @@ impl State {
             depth_range: [0.0, 1.0],
             color: [1.0; 4],
             normal: [0.0, 0.0, 1.0],
+            edge_flag: true,
             lighting: LightingState {
                 enabled: false,
                 lights: std::array::from_fn(LightState::initial),

@@ -1,7 +1,10 @@
-//! GL's types and enumerants, named as in C (`GLenum`, `GL_POLYGON`).
+//! GL's types and enumerants, named as in C (`GLenum`, `GL_POLYGON`), and the client
+//! memory that vertex arrays and display-list names are read from.
 
 pub mod enums;
+pub mod memory;
 pub mod types;
 
 pub use enums::*;
+pub use memory::ClientMemory;
 pub use types::*;

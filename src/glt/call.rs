@@ -11,6 +11,10 @@ pub enum Arg {
     Array(Vec<f64>),
     /// An output array of a query: only its length.
     Out(usize),
+    /// A block of client memory (vertex arrays, indices, list names).
+    Memory(crate::gl::ClientMemory),
+    /// Several blocks (`glMultiDrawElements`' indices).
+    Memories(Vec<crate::gl::ClientMemory>),
 }
 
 /// One GL call of a stream.
@@ -42,7 +46,7 @@ pub enum QueryValue {
     Error(u32),
     /// glIsEnabled, glGetBooleanv.
     Bools(Vec<bool>),
-    /// glGetIntegerv.
+    /// glGetIntegerv, glGenLists.
     Ints(Vec<i64>),
     /// glGetFloatv, glGetDoublev, glGetLightfv, glGetMaterialfv, glGetClipPlane.
     Floats(Vec<f64>),

@@ -73,6 +73,14 @@ pub enum ReplayError {
         /// What minigl reported.
         unmodelled: crate::Unmodelled,
     },
+    /// A call would have read past the end of its client memory (a vertex array
+    /// block, the indices or the list names).
+    ClientMemory {
+        /// The stream line of the call.
+        line: usize,
+        /// What minigl reported.
+        error: crate::api::MemoryError,
+    },
 }
 
 impl ReplayError {
@@ -80,7 +88,9 @@ impl ReplayError {
     pub fn line(&self) -> Option<usize> {
         match self {
             ReplayError::Context(_) => None,
-            ReplayError::Unmodelled { line, .. } => Some(*line),
+            ReplayError::Unmodelled { line, .. } | ReplayError::ClientMemory { line, .. } => {
+                Some(*line)
+            }
         }
     }
 }
@@ -90,6 +100,7 @@ impl fmt::Display for ReplayError {
         match self {
             ReplayError::Context(e) => write!(f, "cannot create the context: {e}"),
             ReplayError::Unmodelled { line, unmodelled } => write!(f, "line {line}: {unmodelled}"),
+            ReplayError::ClientMemory { line, error } => write!(f, "line {line}: {error}"),
         }
     }
 }
@@ -99,6 +110,7 @@ impl std::error::Error for ReplayError {
         match self {
             ReplayError::Context(e) => Some(e),
             ReplayError::Unmodelled { unmodelled, .. } => Some(unmodelled),
+            ReplayError::ClientMemory { error, .. } => Some(error),
         }
     }
 }

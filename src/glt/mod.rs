@@ -3,8 +3,9 @@
 mod call;
 mod error;
 mod format;
+mod memory;
 mod parse;
-mod recorder;
+pub(crate) mod recorder;
 mod replay;
 mod signature;
 mod write;
@@ -13,9 +14,11 @@ pub use call::{Arg, Call, QueryValue, Stream};
 pub use error::{ParseError, ParseErrorKind, ReplayError};
 pub use format::{format_f32, format_f64, format_query};
 pub use parse::{parse, parse_file, DEFAULT_SIZE, MAX_READ_PIXELS, MAX_SIZE};
-pub use recorder::Recorder;
+pub(crate) use recorder::record_arg;
+pub use recorder::{make_call, Recorder};
 pub use replay::{replay, replay_call, replay_minigl};
 pub use signature::{
-    get_count, pname_count, signature, Count, Elem, Param, Ret, Signature, SIGNATURES, UNMODELLED,
+    get_count, pname_count, signature, Count, Elem, Layout, Param, Ret, Signature, SIGNATURES,
+    UNMODELLED,
 };
 pub use write::{write, write_call};

@@ -33,11 +33,12 @@ pub fn parse(text: &str, file: &str) -> Result<Stream, ParseError> {
         calls: Vec::new(),
     };
     let mut size_line: Option<usize> = None;
-    for (i, raw) in text.lines().enumerate() {
+    let code = strip_comments(text, file)?;
+    for (i, line) in code.lines().enumerate() {
         let lp = LineParser {
             file,
             line: i + 1,
-            text: strip_comment(raw),
+            text: line,
         };
         let toks = lp.tokenize();
         let Some(first) = toks.first() else {
@@ -52,9 +53,80 @@ pub fn parse(text: &str, file: &str) -> Result<Stream, ParseError> {
                 continue;
             }
         }
-        stream.calls.push(lp.call(&toks)?);
+        // Calls ended by `;` may share a line; the last one's `;` is optional.
+        let mut rest = &toks[..];
+        while !rest.is_empty() {
+            let end = rest
+                .iter()
+                .position(|t| t.tok == Tok::Semi)
+                .map_or(rest.len(), |i| i + 1);
+            stream.calls.push(lp.call(&rest[..end])?);
+            rest = &rest[end..];
+        }
     }
     Ok(stream)
+}
+
+/// The text with every comment (`#` or `//` to the end of the line, `/* */` across
+/// lines) blanked to spaces, so that lines and columns stay where they were.
+fn strip_comments(text: &str, file: &str) -> Result<String, ParseError> {
+    let mut out = String::with_capacity(text.len());
+    let mut chars = text.chars().peekable();
+    let (mut line, mut col) = (1, 0);
+    let mut open: Option<(usize, usize)> = None;
+    let mut to_eol = false;
+    while let Some(c) = chars.next() {
+        col += 1;
+        if c == '\n' {
+            out.push('\n');
+            line += 1;
+            col = 0;
+            to_eol = false;
+            continue;
+        }
+        if to_eol {
+            out.push(' ');
+            continue;
+        }
+        if open.is_some() {
+            if c == '*' && chars.peek() == Some(&'/') {
+                chars.next();
+                col += 1;
+                out.push_str("  ");
+                open = None;
+            } else {
+                out.push(if c == '\r' { '\r' } else { ' ' });
+            }
+            continue;
+        }
+        match (c, chars.peek()) {
+            ('#', _) => {
+                to_eol = true;
+                out.push(' ');
+            }
+            ('/', Some('/')) => {
+                to_eol = true;
+                out.push(' ');
+            }
+            ('/', Some('*')) => {
+                chars.next();
+                open = Some((line, col));
+                col += 1;
+                out.push_str("  ");
+            }
+            _ => out.push(c),
+        }
+    }
+    if let Some((line, col)) = open {
+        return Err(ParseError {
+            file: file.to_string(),
+            line,
+            col,
+            kind: K::Syntax,
+            message: "unterminated comment: `/*` has no `*/`".to_string(),
+        });
+    }
+    Ok(out)
 }
 
 /// Reads and parses a `.glt` file; errors name the file by `path`.
@@ -131,17 +203,6 @@ pub(crate) fn array_len(func: &Signature, args: &[Arg], index: usize) -> Option<
     }
 }
 
-/// Cuts a line at the first `#` or `//`.
-fn strip_comment(line: &str) -> &str {
-    let hash = line.find('#');
-    let slashes = line.find("//");
-    let cut = match (hash, slashes) {
-        (Some(a), Some(b)) => Some(a.min(b)),
-        (a, b) => a.or(b),
-    };
-    cut.map_or(line, |c| &line[..c])
-}
-
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Tok<'a> {
     Word(&'a str),
@@ -182,17 +243,24 @@ struct Expr<'a> {
     pipe: Option<usize>,
 }
 
-/// A written argument: a value, or values in braces.
+/// A written argument: a value, values in braces, or blocks of values in braces.
 enum Group<'a> {
     Scalar(Expr<'a>),
-    Braced { col: usize, items: Vec<Expr<'a>> },
+    Braced {
+        col: usize,
+        items: Vec<Expr<'a>>,
+    },
+    Nested {
+        col: usize,
+        blocks: Vec<(usize, Vec<Expr<'a>>)>,
+    },
 }
 
 impl Group<'_> {
     fn col(&self) -> usize {
         match self {
             Group::Scalar(e) => e.col,
-            Group::Braced { col, .. } => *col,
+            Group::Braced { col, .. } | Group::Nested { col, .. } => *col,
         }
     }
 }
@@ -210,6 +278,8 @@ enum Ty {
     Short,
     Byte,
     UByte,
+    UShort,
+    UInt,
 }
 
 impl Ty {
@@ -225,7 +295,9 @@ impl Ty {
             Param::Short => Ty::Short,
             Param::Byte => Ty::Byte,
             Param::UByte => Ty::UByte,
+            Param::UInt => Ty::UInt,
             Param::Array(e, _) | Param::Out(e, _) => Ty::of_elem(e),
+            Param::Memory(_) | Param::Memories(_) => Ty::UByte,
         }
     }
     fn of_elem(e: Elem) -> Ty {
@@ -237,6 +309,8 @@ impl Ty {
             Elem::I8 => Ty::Byte,
             Elem::U8 => Ty::UByte,
             Elem::Bool => Ty::Bool,
+            Elem::U16 => Ty::UShort,
+            Elem::U32 => Ty::UInt,
         }
     }
     fn c_name(self) -> &'static str {
@@ -251,6 +325,8 @@ impl Ty {
             Ty::Short => "GLshort",
             Ty::Byte => "GLbyte",
             Ty::UByte => "GLubyte",
+            Ty::UShort => "GLushort",
+            Ty::UInt => "GLuint",
         }
     }
     fn is_float(self) -> bool {
@@ -267,6 +343,8 @@ impl Ty {
             Ty::Int | Ty::Sizei => (i128::from(i32::MIN), i128::from(i32::MAX)),
             Ty::Short => (i128::from(i16::MIN), i128::from(i16::MAX)),
             Ty::Byte => (i128::from(i8::MIN), i128::from(i8::MAX)),
+            Ty::UShort => (0, i128::from(u16::MAX)),
+            Ty::UInt => (0, i128::from(u32::MAX)),
             Ty::Float | Ty::Double => (i128::MIN, i128::MAX),
         }
     }
@@ -709,7 +787,7 @@ impl<'a> LineParser<'a> {
             K::Syntax,
             t.col,
             format!(
-                "unexpected `{}` after the end of the call; one call per line",
+                "unexpected `{}` after the end of the call; calls that share a line each end with `;`",
                 t.tok.text()
             ),
         )
@@ -721,39 +799,42 @@ impl<'a> LineParser<'a> {
         while i < toks.len() {
             let t = toks[i];
             match t.tok {
-                Tok::LBrace => {
-                    let mut items = Vec::new();
+                Tok::LBrace if toks.get(i + 1).is_some_and(|u| u.tok == Tok::LBrace) => {
+                    let mut blocks = Vec::new();
                     i += 1;
                     loop {
-                        let Some(u) = toks.get(i) else {
-                            let col = toks
-                                .last()
-                                .map_or(t.col, |l| l.col + l.tok.text().chars().count());
-                            return Err(self.err(
-                                K::Syntax,
-                                col,
-                                format!("expected `}}` to close the `{{` at column {}", t.col),
-                            ));
-                        };
-                        match u.tok {
-                            Tok::RBrace => {
+                        match toks.get(i) {
+                            Some(u) if u.tok == Tok::LBrace => {
+                                let (items, next) = self.braced(toks, i)?;
+                                blocks.push((u.col, items));
+                                i = next;
+                            }
+                            Some(u) if u.tok == Tok::RBrace => {
                                 i += 1;
                                 break;
                             }
-                            Tok::LBrace => {
+                            Some(u) => return Err(self.err(
+                                K::Syntax,
+                                u.col,
+                                format!(
+                                    "unexpected `{}`: a list of blocks holds only blocks in braces",
+                                    u.tok.text()
+                                ),
+                            )),
+                            None => {
                                 return Err(self.err(
                                     K::Syntax,
-                                    u.col,
-                                    "unexpected `{`: arrays do not nest",
+                                    self.end_col(),
+                                    format!("expected `}}` to close the `{{` at column {}", t.col),
                                 ))
-                            }
-                            _ => {
-                                let (e, next) = self.expr(toks, i)?;
-                                items.push(e);
-                                i = next;
                             }
                         }
                     }
+                    groups.push(Group::Nested { col: t.col, blocks });
+                }
+                Tok::LBrace => {
+                    let (items, next) = self.braced(toks, i)?;
+                    i = next;
                     groups.push(Group::Braced { col: t.col, items });
                 }
                 Tok::RBrace => return Err(self.err(K::Syntax, t.col, "unmatched `}`")),
@@ -765,6 +846,45 @@ impl<'a> LineParser<'a> {
             }
         }
         Ok(groups)
+    }
+
+    /// The values of the braces that open at `toks[i]`; returns them and the index after
+    /// the closing brace.
+    fn braced(
+        &self,
+        toks: &[Token<'a>],
+        mut i: usize,
+    ) -> Result<(Vec<Expr<'a>>, usize), ParseError> {
+        let t = toks[i];
+        let mut items = Vec::new();
+        i += 1;
+        loop {
+            let Some(u) = toks.get(i) else {
+                let col = toks
+                    .last()
+                    .map_or(t.col, |l| l.col + l.tok.text().chars().count());
+                return Err(self.err(
+                    K::Syntax,
+                    col,
+                    format!("expected `}}` to close the `{{` at column {}", t.col),
+                ));
+            };
+            match u.tok {
+                Tok::RBrace => {
+                    i += 1;
+                    break;
+                }
+                Tok::LBrace => {
+                    return Err(self.err(K::Syntax, u.col, "unexpected `{`: arrays do not nest"))
+                }
+                _ => {
+                    let (e, next) = self.expr(toks, i)?;
+                    items.push(e);
+                    i = next;
+                }
+            }
+        }
+        Ok((items, i))
     }
 
     /// A value at `toks[i]`: a word, or words joined by `|`.
@@ -819,6 +939,8 @@ impl<'a> LineParser<'a> {
                 .filter_map(|p| match p {
                     Param::Out(..) => None,
                     Param::Array(e, _) => Some(format!("{{{}…}}", Ty::of_elem(*e).c_name())),
+                    Param::Memory(_) => Some("{values…}".to_string()),
+                    Param::Memories(_) => Some("{{values…} …}".to_string()),
                     p => Some(Ty::of_param(*p).c_name().to_string()),
                 })
                 .collect();
@@ -840,14 +962,97 @@ impl<'a> LineParser<'a> {
         };
         let mut args: Vec<Arg> = Vec::with_capacity(sig.params.len());
         let mut g = 0;
+        // Arrays whose length is a later argument: (parameter, column, values).
+        let mut by_arg: Vec<(usize, usize, usize)> = Vec::new();
         for (pi, p) in sig.params.iter().enumerate() {
             match *p {
                 Param::Out(..) => args.push(Arg::Out(0)),
+                Param::Memory(_) | Param::Memories(_) => {
+                    let many = matches!(p, Param::Memories(_));
+                    let blocks: Vec<&[Expr<'a>]> = match groups.get(g) {
+                        Some(Group::Braced { items, .. }) if !many => vec![&items[..]],
+                        Some(Group::Braced { items, .. }) if items.is_empty() => vec![],
+                        Some(Group::Nested { blocks, .. }) if many => {
+                            blocks.iter().map(|(_, b)| &b[..]).collect()
+                        }
+                        Some(other) => {
+                            let what = if many {
+                                "blocks of values, each in braces, all in braces: {{0 1 2} {2 3 0}}"
+                            } else {
+                                "its values in braces: {0 0 1  1 0 0}"
+                            };
+                            return Err(self.err(
+                                K::Syntax,
+                                other.col(),
+                                format!(
+                                    "argument {} of {} is client memory, written as {what}",
+                                    g + 1,
+                                    sig.name
+                                ),
+                            ));
+                        }
+                        None => return Err(self.err(K::WrongCount, close_col, count_msg(g))),
+                    };
+                    g += 1;
+                    let record = super::memory::record(sig, &args, pi);
+                    let mut mems = Vec::with_capacity(blocks.len());
+                    for b in blocks {
+                        let mut bytes = Vec::new();
+                        for (k, e) in b.iter().enumerate() {
+                            let elem = record[k % record.len()];
+                            let v = match self.value(e, Ty::of_elem(elem), sig, pi)? {
+                                Num::Int(v) => v as f64,
+                                Num::Float { value, .. } => value,
+                            };
+                            super::memory::encode(elem, v, &mut bytes);
+                        }
+                        mems.push(crate::gl::ClientMemory::from_bytes(&bytes));
+                    }
+                    args.push(if many {
+                        Arg::Memories(mems)
+                    } else {
+                        Arg::Memory(mems.pop().unwrap_or_default())
+                    });
+                }
+                Param::Array(elem, Count::ByArg(_)) => {
+                    let (items, col) = match groups.get(g) {
+                        Some(Group::Braced { col, items }) => (items, *col),
+                        Some(other) => {
+                            return Err(self.err(
+                                K::Syntax,
+                                other.col(),
+                                format!(
+                                    "argument {} of {} is an array written in braces: {{1 2 3}}",
+                                    g + 1,
+                                    sig.name
+                                ),
+                            ))
+                        }
+                        None => return Err(self.err(K::WrongCount, close_col, count_msg(g))),
+                    };
+                    g += 1;
+                    let mut vals = Vec::with_capacity(items.len());
+                    for e in items {
+                        vals.push(match self.value(e, Ty::of_elem(elem), sig, pi)? {
+                            Num::Int(v) => v as f64,
+                            Num::Float { value, .. } => value,
+                        });
+                    }
+                    by_arg.push((pi, col, vals.len()));
+                    args.push(Arg::Array(vals));
+                }
                 Param::Array(elem, _) => {
                     let (items, col): (Vec<&Expr<'a>>, usize) = match groups.get(g) {
                         Some(Group::Braced { col, items }) => {
                             g += 1;
                             (items.iter().collect(), *col)
+                        }
+                        Some(Group::Nested { col, .. }) => {
+                            return Err(self.err(
+                                K::Syntax,
+                                *col,
+                                "unexpected `{`: arrays do not nest",
+                            ))
                         }
                         Some(Group::Scalar(e)) => {
                             let col = e.col;
@@ -855,7 +1060,7 @@ impl<'a> LineParser<'a> {
                             while let Some(gr) = groups.get(g) {
                                 match gr {
                                     Group::Scalar(e) => items.push(e),
-                                    Group::Braced { col, .. } => return Err(self.err(
+                                    Group::Braced { col, .. } | Group::Nested { col, .. } => return Err(self.err(
                                         K::Syntax,
                                         *col,
                                         "unexpected `{`: the array's values are already under way",
@@ -916,7 +1121,7 @@ impl<'a> LineParser<'a> {
                     let ty = Ty::of_param(p);
                     let e = match groups.get(g) {
                         Some(Group::Scalar(e)) => e,
-                        Some(Group::Braced { col, .. }) => {
+                        Some(Group::Braced { col, .. } | Group::Nested { col, .. }) => {
                             return Err(self.err(
                                 K::Syntax,
                                 *col,
@@ -941,6 +1146,29 @@ impl<'a> LineParser<'a> {
         }
         if let Some(extra) = groups.get(g) {
             return Err(self.err(K::WrongCount, extra.col(), count_msg(groups.len())));
+        }
+        for (pi, col, n) in by_arg {
+            let Some(Param::Array(_, Count::ByArg(ci))) = sig.params.get(pi) else {
+                continue;
+            };
+            let want = match args.get(*ci) {
+                Some(Arg::Int(v)) => *v,
+                _ => continue,
+            };
+            // A negative count is GL's GL_INVALID_VALUE, not a stream error.
+            if want >= 0 && want as usize != n {
+                return Err(self.err(
+                    K::WrongCount,
+                    col,
+                    format!(
+                        "{} reads {want} value{} from argument {} (its count, argument {}), found {n}",
+                        sig.name,
+                        if want == 1 { "" } else { "s" },
+                        pi + 1,
+                        ci + 1
+                    ),
+                ));
+            }
         }
         for pi in 0..sig.params.len() {
             if matches!(sig.params[pi], Param::Out(..)) {

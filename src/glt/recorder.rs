@@ -83,35 +83,46 @@ impl<G: Gl> Recorder<G> {
         )
     }
 
-    fn record(&mut self, name: &str, mut args: Vec<Arg>) {
-        let Some(func) = signature(name) else {
-            return;
-        };
-        for i in 0..func.params.len() {
-            match func.params[i] {
-                Param::Array(..) => {
-                    if let Some(n) = array_len(func, &args, i) {
-                        if let Some(Arg::Array(v)) = args.get_mut(i) {
-                            v.truncate(n);
-                        }
-                    }
-                }
-                Param::Out(..) => {
-                    let n = out_len(func, &args, i);
-                    if let Some(a) = args.get_mut(i) {
-                        *a = Arg::Out(n);
-                    }
-                }
-                _ => {}
-            }
+    fn record(&mut self, name: &str, args: Vec<Arg>) {
+        if let Some(mut call) = make_call(name, args) {
+            call.line = self.calls.len() + 2;
+            self.calls.push(call);
         }
-        let line = self.calls.len() + 2;
-        self.calls.push(Call { func, args, line });
     }
 }
 
+/// The [`Call`] of function `name` with the arguments a program passed: a pname-sized
+/// input array cut to the values GL reads, an output array as the length a stream gives
+/// it. `None` for a name that is not modelled. The call's line is 0.
+pub fn make_call(name: &str, mut args: Vec<Arg>) -> Option<Call> {
+    let func = signature(name)?;
+    for i in 0..func.params.len() {
+        match func.params[i] {
+            Param::Array(..) => {
+                if let Some(n) = array_len(func, &args, i) {
+                    if let Some(Arg::Array(v)) = args.get_mut(i) {
+                        v.truncate(n);
+                    }
+                }
+            }
+            Param::Out(..) => {
+                let n = out_len(func, &args, i);
+                if let Some(a) = args.get_mut(i) {
+                    *a = Arg::Out(n);
+                }
+            }
+            _ => {}
+        }
+    }
+    Some(Call {
+        func,
+        args,
+        line: 0,
+    })
+}
+
 /// A C value as a recorded [`Arg`].
-trait Record {
+pub(crate) trait Record {
     fn arg(self) -> Arg;
     fn num(self) -> f64;
 }
@@ -144,17 +155,30 @@ macro_rules! record_float {
 }
 record_float!(f32, f64);
 
+/// A method parameter as a recorded [`Arg`], by its kind in
+/// [`for_each_gl_function!`](crate::for_each_gl_function).
 macro_rules! record_arg {
     (val $t:tt, $v:ident) => {
-        Record::arg($v)
+        $crate::glt::recorder::Record::arg($v)
     };
     (in $t:tt, $v:ident) => {
-        Arg::Array($v.iter().map(|x| Record::num(*x)).collect())
+        $crate::glt::Arg::Array(
+            $v.iter()
+                .map(|x| $crate::glt::recorder::Record::num(*x))
+                .collect(),
+        )
     };
     (out $t:tt, $v:ident) => {
-        Arg::Out($v.len())
+        $crate::glt::Arg::Out($v.len())
+    };
+    (mem $t:tt, $v:ident) => {
+        $crate::glt::Arg::Memory($v.clone())
+    };
+    (mems $t:tt, $v:ident) => {
+        $crate::glt::Arg::Memories($v.to_vec())
     };
 }
+pub(crate) use record_arg;
 
 macro_rules! define_recorder {
     ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)?;)*) => {

@@ -75,7 +75,9 @@ fn out_value<T: Scalar>(buf: &[T], elem: Elem) -> QueryValue {
         Elem::F32 | Elem::F64 => QueryValue::Floats(f.collect()),
         Elem::Bool => QueryValue::Bools(f.map(|x| x != 0.0).collect()),
         Elem::U8 => QueryValue::Bytes(f.map(|x| x as u8).collect()),
-        Elem::I32 | Elem::I16 | Elem::I8 => QueryValue::Ints(f.map(|x| x as i64).collect()),
+        Elem::I32 | Elem::I16 | Elem::I8 | Elem::U16 | Elem::U32 => {
+            QueryValue::Ints(f.map(|x| x as i64).collect())
+        }
     }
 }
 
@@ -100,6 +102,7 @@ impl RetValue for u32 {
     fn query(self, ret: Ret) -> Option<QueryValue> {
         Some(match ret {
             Ret::Bool => QueryValue::Bools(vec![self != 0]),
+            Ret::UInt => QueryValue::Ints(vec![i64::from(self)]),
             _ => QueryValue::Error(self),
         })
     }
@@ -133,6 +136,18 @@ macro_rules! bind_arg {
     (out [$t:ty], $a:expr) => {
         out_vec::<$t>($a)
     };
+    (mem $t:tt, $a:expr) => {
+        match $a {
+            Some(Arg::Memory(m)) => m.clone(),
+            _ => $crate::gl::ClientMemory::default(),
+        }
+    };
+    (mems $t:tt, $a:expr) => {
+        match $a {
+            Some(Arg::Memories(m)) => m.clone(),
+            _ => Vec::new(),
+        }
+    };
 }
 
 /// Passes a bound local to the trait method.
@@ -151,6 +166,12 @@ macro_rules! pass_arg {
     };
     (out [$t:ty], $v:ident) => {
         &mut $v[..]
+    };
+    (mem $t:tt, $v:ident) => {
+        &$v
+    };
+    (mems $t:tt, $v:ident) => {
+        &$v[..]
     };
 }
 
@@ -220,6 +241,12 @@ pub fn replay_minigl(stream: &Stream) -> Result<(crate::Context, Vec<String>), R
             return Err(ReplayError::Unmodelled {
                 line: call.line,
                 unmodelled: u.clone(),
+            });
+        }
+        if let Some(m) = ctx.memory_error() {
+            return Err(ReplayError::ClientMemory {
+                line: call.line,
+                error: m.clone(),
             });
         }
     }

@@ -21,6 +21,51 @@ pub enum Elem {
     U8,
     /// `GLboolean`
     Bool,
+    /// `GLushort` (client memory only)
+    U16,
+    /// `GLuint` (client memory only)
+    U32,
+}
+
+impl Elem {
+    /// Bytes one value takes in client memory.
+    pub fn size(self) -> usize {
+        match self {
+            Elem::F64 => 8,
+            Elem::F32 | Elem::I32 | Elem::U32 => 4,
+            Elem::I16 | Elem::U16 => 2,
+            Elem::I8 | Elem::U8 | Elem::Bool => 1,
+        }
+    }
+
+    /// The C type a GL type enum names in client memory (`GL_FLOAT` → `GLfloat`):
+    /// Table 5.2's `GL_2_BYTES` … `GL_4_BYTES` and any enum GL rejects read as bytes.
+    pub fn of_gl_type(ty: u32) -> Elem {
+        use crate::gl::*;
+        match ty {
+            GL_BYTE => Elem::I8,
+            GL_SHORT => Elem::I16,
+            GL_UNSIGNED_SHORT | GL_HALF_FLOAT => Elem::U16,
+            GL_INT => Elem::I32,
+            GL_UNSIGNED_INT | GL_INT_2_10_10_10_REV | GL_UNSIGNED_INT_2_10_10_10_REV => Elem::U32,
+            GL_FLOAT => Elem::F32,
+            GL_DOUBLE => Elem::F64,
+            _ => Elem::U8,
+        }
+    }
+}
+
+/// How the values of a client-memory argument are typed (the block is written as
+/// values of these C types, in order, repeating).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Layout {
+    /// The C type named by the `GLenum` argument at this parameter index.
+    TypeArg(usize),
+    /// `glInterleavedArrays`: the records of the format at this parameter index, with
+    /// the stride at the next index (bytes beyond a record's components are `GLubyte`s).
+    Interleaved(usize),
+    /// Always this C type.
+    Fixed(Elem),
 }
 
 /// How many values an array parameter holds.
@@ -31,6 +76,8 @@ pub enum Count {
     /// Decided by the `pname` enum found at this parameter index
     /// (see [`pname_count`]).
     ByPname(usize),
+    /// The integer argument at this parameter index (`glMultiDrawArrays`' drawcount).
+    ByArg(usize),
 }
 
 /// One parameter of a GL function, in C order.
@@ -56,6 +103,12 @@ pub enum Param {
     Byte,
     /// `GLubyte`.
     UByte,
+    /// `GLuint`.
+    UInt,
+    /// `const GLvoid *` client memory, written inline as a block of values.
+    Memory(Layout),
+    /// `const GLvoid *const *`: several blocks (`glMultiDrawElements`), in braces.
+    Memories(Layout),
     /// `const T *` input array.
     Array(Elem, Count),
     /// `T *` output array of a query; not written in the stream, printed by the replayer.
@@ -71,6 +124,8 @@ pub enum Ret {
     Enum,
     /// `GLboolean` (glIsEnabled).
     Bool,
+    /// `GLuint` (glGenLists).
+    UInt,
 }
 
 /// A modelled function.
@@ -163,6 +218,25 @@ sigs! {
     "glColor4dv": [arr(E::F64, 4)];
     "glColor3ubv": [arr(E::U8, 3)];
     "glColor4ubv": [arr(E::U8, 4)];
+    // 2.6.2 Edge flag; 2.8 Vertex arrays.
+    "glEdgeFlag": [Bool];
+    "glEdgeFlagv": [arr(E::Bool, 1)];
+    "glVertexPointer": [Int, Enum, Sizei, Memory(Layout::TypeArg(1))];
+    "glNormalPointer": [Enum, Sizei, Memory(Layout::TypeArg(0))];
+    "glColorPointer": [Int, Enum, Sizei, Memory(Layout::TypeArg(1))];
+    "glEdgeFlagPointer": [Sizei, Memory(Layout::Fixed(E::Bool))];
+    "glTexCoordPointer": [Int, Enum, Sizei, Memory(Layout::TypeArg(1))];
+    "glEnableClientState": [Enum];
+    "glDisableClientState": [Enum];
+    "glArrayElement": [Int];
+    "glDrawArrays": [Enum, Int, Sizei];
+    "glDrawElements": [Enum, Sizei, Enum, Memory(Layout::TypeArg(2))];
+    "glDrawRangeElements": [Enum, UInt, UInt, Sizei, Enum, Memory(Layout::TypeArg(4))];
+    "glMultiDrawArrays": [Enum, Array(E::I32, Count::ByArg(3)), Array(E::I32, Count::ByArg(3)), Sizei];
+    "glMultiDrawElements": [Enum, Array(E::I32, Count::ByArg(4)), Enum, Memories(Layout::TypeArg(2)), Sizei];
+    "glInterleavedArrays": [Enum, Sizei, Memory(Layout::Interleaved(0))];
+    "glPushClientAttrib": [Bitfield];
+    "glPopClientAttrib": [];
     // 2.10 Coordinate transformations.
     "glMatrixMode": [Enum];
     "glLoadIdentity": [];
@@ -220,6 +294,15 @@ sigs! {
     // 5 Special functions.
     "glFlush": [];
     "glFinish": [];
+    // 5.4 Display lists.
+    "glNewList": [UInt, Enum];
+    "glEndList": [];
+    "glCallList": [UInt];
+    "glCallLists": [Sizei, Enum, Memory(Layout::TypeArg(1))];
+    "glListBase": [UInt];
+    "glGenLists": [Sizei] -> UInt;
+    "glDeleteLists": [UInt, Sizei];
+    "glIsList": [UInt] -> Bool;
     // 6 State and state requests.
     "glEnable": [Enum];
     "glDisable": [Enum];
@@ -248,29 +331,18 @@ pub fn signature(name: &str) -> Option<&'static Signature> {
 pub const UNMODELLED: &[&str] = &[
     "glAccum",
     "glAlphaFunc",
-    "glArrayElement",
     "glBindTexture",
     "glBitmap",
     "glBlendColor",
     "glBlendEquation",
-    "glCallList",
-    "glCallLists",
     "glClearAccum",
     "glClearIndex",
     "glClearStencil",
-    "glColorPointer",
     "glCopyPixels",
     "glCopyTexImage2D",
-    "glDeleteLists",
     "glDeleteTextures",
-    "glDrawArrays",
     "glDrawBuffer",
-    "glDrawElements",
     "glDrawPixels",
-    "glEdgeFlag",
-    "glEnableClientState",
-    "glDisableClientState",
-    "glEndList",
     "glEvalCoord1f",
     "glEvalCoord2f",
     "glEvalMesh1",
@@ -280,23 +352,18 @@ pub const UNMODELLED: &[&str] = &[
     "glFogfv",
     "glFogi",
     "glFogiv",
-    "glGenLists",
     "glGenTextures",
     "glGetTexImage",
     "glIndexf",
     "glIndexi",
     "glInitNames",
-    "glInterleavedArrays",
     "glLineStipple",
-    "glListBase",
     "glLoadName",
     "glLogicOp",
     "glMap1f",
     "glMap2f",
     "glMapGrid1f",
     "glMapGrid2f",
-    "glNewList",
-    "glNormalPointer",
     "glPassThrough",
     "glPixelMapfv",
     "glPixelStoref",
@@ -306,11 +373,9 @@ pub const UNMODELLED: &[&str] = &[
     "glPixelZoom",
     "glPolygonStipple",
     "glPopAttrib",
-    "glPopClientAttrib",
     "glPopName",
     "glPrioritizeTextures",
     "glPushAttrib",
-    "glPushClientAttrib",
     "glPushName",
     "glRasterPos2f",
     "glRasterPos3f",
@@ -327,7 +392,6 @@ pub const UNMODELLED: &[&str] = &[
     "glTexCoord3f",
     "glTexCoord4f",
     "glTexCoord2fv",
-    "glTexCoordPointer",
     "glTexEnvf",
     "glTexEnvi",
     "glTexEnvfv",
@@ -340,7 +404,6 @@ pub const UNMODELLED: &[&str] = &[
     "glTexParameteri",
     "glTexParameterfv",
     "glTexSubImage2D",
-    "glVertexPointer",
     "glColor3i",
     "glColor3s",
     "glColor3b",
@@ -360,7 +423,6 @@ pub const UNMODELLED: &[&str] = &[
     "glGetTexParameterfv",
     "glGetLightiv",
     "glGetMaterialiv",
-    "glIsList",
     "glIsTexture",
     "gluBuild2DMipmaps",
     "gluNewQuadric",
@@ -412,6 +474,34 @@ pub fn pname_count(func: &str, pname: u32) -> Option<usize> {
 pub fn get_count(pname: u32) -> Option<usize> {
     use crate::gl::*;
     Some(match pname {
+        // Vertex arrays and display lists (GL 1.5 Tables 6.6-6.8, 6.31).
+        GL_VERTEX_ARRAY
+        | GL_NORMAL_ARRAY
+        | GL_COLOR_ARRAY
+        | GL_INDEX_ARRAY
+        | GL_TEXTURE_COORD_ARRAY
+        | GL_EDGE_FLAG_ARRAY
+        | GL_FOG_COORD_ARRAY
+        | GL_SECONDARY_COLOR_ARRAY
+        | GL_VERTEX_ARRAY_SIZE
+        | GL_VERTEX_ARRAY_TYPE
+        | GL_VERTEX_ARRAY_STRIDE
+        | GL_NORMAL_ARRAY_TYPE
+        | GL_NORMAL_ARRAY_STRIDE
+        | GL_COLOR_ARRAY_SIZE
+        | GL_COLOR_ARRAY_TYPE
+        | GL_COLOR_ARRAY_STRIDE
+        | GL_TEXTURE_COORD_ARRAY_SIZE
+        | GL_TEXTURE_COORD_ARRAY_TYPE
+        | GL_TEXTURE_COORD_ARRAY_STRIDE
+        | GL_EDGE_FLAG_ARRAY_STRIDE
+        | GL_EDGE_FLAG
+        | GL_CLIENT_ATTRIB_STACK_DEPTH
+        | GL_MAX_CLIENT_ATTRIB_STACK_DEPTH
+        | GL_LIST_BASE
+        | GL_LIST_INDEX
+        | GL_LIST_MODE
+        | GL_MAX_LIST_NESTING => 1,
         GL_MODELVIEW_MATRIX | GL_PROJECTION_MATRIX => 16,
         GL_CURRENT_COLOR
         | GL_VIEWPORT

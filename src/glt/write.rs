@@ -60,6 +60,21 @@ pub(crate) fn write_args(call: &Call, out: &mut String) {
                 out.push('}');
             }
             (Arg::Out(_), _) => {}
+            (Arg::Memory(m), _) => {
+                let record = super::memory::record(call.func, &call.args, i);
+                super::memory::write_block(m.bytes(), &record, out);
+            }
+            (Arg::Memories(ms), _) => {
+                let record = super::memory::record(call.func, &call.args, i);
+                out.push('{');
+                for (k, m) in ms.iter().enumerate() {
+                    if k > 0 {
+                        out.push(' ');
+                    }
+                    super::memory::write_block(m.bytes(), &record, out);
+                }
+                out.push('}');
+            }
         }
     }
 }

@@ -81,6 +81,14 @@ pub enum MesaError {
         /// The backend's reason.
         detail: String,
     },
+    /// A stream's call would have made Mesa read past the end of its client memory
+    /// (a vertex array block, the indices or the list names); it was not passed to Mesa.
+    ClientMemory {
+        /// The stream line of the call.
+        line: usize,
+        /// What it would have read.
+        detail: String,
+    },
     /// The client-side colour buffer could not be allocated.
     OutOfMemory {
         /// Bytes requested.
@@ -145,6 +153,7 @@ impl fmt::Display for MesaError {
             MesaError::MakeCurrent { detail } => {
                 write!(f, "could not make the Mesa context current: {detail}")
             }
+            MesaError::ClientMemory { line, detail } => write!(f, "line {line}: {detail}"),
             MesaError::OutOfMemory { bytes } => {
                 write!(f, "could not allocate {bytes} bytes for the colour buffer")
             }

@@ -44,6 +44,7 @@
 
 #![warn(missing_docs)]
 
+mod client;
 mod egl;
 mod env;
 mod error;
@@ -261,6 +262,13 @@ pub struct MesaContext {
     native: Native,
     fns: GlFns,
     pixel_storei: PixelStorei,
+    /// Mesa's client state mirrored (`client.rs`); it keeps the arrays' blocks alive.
+    mirror: minigl::Context,
+    /// The block last passed for each array, kept alive too.
+    last_blocks: [minigl::gl::ClientMemory; client::SLOTS],
+    /// An error of a call refused before it reached Mesa, returned by `glGetError` first.
+    pending_error: GLenum,
+    memory_error: Option<String>,
     options: MesaOptions,
     renderer: String,
     version: String,
@@ -348,6 +356,10 @@ impl MesaContext {
             native,
             fns,
             pixel_storei,
+            mirror: minigl::Context::new(1, 1).expect("a 1x1 context"),
+            last_blocks: Default::default(),
+            pending_error: 0,
+            memory_error: None,
             options,
             renderer,
             version,
@@ -540,7 +552,16 @@ pub fn replay(
         height: stream.height,
         ..options
     })?;
-    let lines = minigl::glt::replay(stream, &mut ctx);
+    let mut lines = Vec::new();
+    for call in &stream.calls {
+        lines.extend(minigl::glt::replay_call(call, &mut ctx));
+        if let Some(detail) = ctx.memory_error() {
+            return Err(MesaError::ClientMemory {
+                line: call.line,
+                detail: detail.to_string(),
+            });
+        }
+    }
     ctx.status()?;
     Ok((ctx, lines))
 }
