@@ -70,5 +70,8 @@ pub mod math;
 pub mod pipeline;
 pub mod profile;
 
-pub use api::{Context, ContextError, Gl, GlError, Primitive, Unmodelled};
+pub use api::{
+    ArrayType, Context, ContextError, Gl, GlArrays, GlError, IndexType, MemoryError, Primitive,
+    Unmodelled, VertexArrays,
+};
 pub use profile::Profile;

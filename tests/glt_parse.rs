@@ -612,9 +612,25 @@ fn syntax() {
         14,
         "parentheses go right after the function name",
     );
-    check("glEnd(); glEnd();", K::Syntax, 1, 10, "one call per line");
-    check("glEnd();;", K::Syntax, 1, 9, "one call per line");
-    check("glEnd() x", K::Syntax, 1, 9, "one call per line");
+    assert_eq!(
+        ok("glEnd(); glEnd();").calls.len(),
+        2,
+        "calls ended by `;` share a line"
+    );
+    check(
+        "glEnd();;",
+        K::Syntax,
+        1,
+        9,
+        "expected a GL function name, found `;`",
+    );
+    check(
+        "glEnd() x",
+        K::Syntax,
+        1,
+        9,
+        "calls that share a line each end with `;`",
+    );
     check(
         "glClear GL_COLOR_BUFFER_BIT |",
         K::Syntax,

@@ -55,7 +55,10 @@ fn component(bytes: &[u8], ty: GLenum, k: usize, normalized: bool, conv: Conv) -
         GL_UNSIGNED_BYTE => {
             let v = b(1)[0];
             if normalized {
-                f32::from(v) / 255.0
+                match conv {
+                    Conv::Immediate => f32::from(v) / 255.0,
+                    Conv::Fetch => f32::from(v) * (1.0 / 255.0),
+                }
             } else {
                 f32::from(v)
             }
@@ -246,7 +249,13 @@ impl Context {
     }
 
     /// Draws elements `indices` of the enabled arrays as one primitive `mode`.
-    fn draw_indices(&mut self, function: &'static str, mode: GLenum, indices: &[u32]) {
+    fn draw_indices(
+        &mut self,
+        function: &'static str,
+        mode: GLenum,
+        indices: &[u32],
+        indexed: bool,
+    ) {
         let Some(max) = indices.iter().copied().max() else {
             return;
         };
@@ -283,7 +292,18 @@ impl Context {
             }
         }
         let ds = self.draw_state();
-        pipeline::draw(&mut self.fb, &ds, mode, &verts);
+        if indexed && mode == GL_QUADS && ds.fill == [pipeline::FillMode::Fill; 2] {
+            // Mesa draws indexed quads as the triangles p0 p1 p3 and p1 p2 p3 (measured:
+            // glDrawElements splits every quad along p1-p3, glDrawArrays as immediate
+            // mode does); the last vertex stays provoking.
+            let tris: Vec<_> = verts
+                .chunks_exact(4)
+                .flat_map(|q| [q[0], q[1], q[3], q[1], q[2], q[3]])
+                .collect();
+            pipeline::draw(&mut self.fb, &ds, GL_TRIANGLES, &tris);
+        } else {
+            pipeline::draw(&mut self.fb, &ds, mode, &verts);
+        }
         self.state.color = color;
         self.state.normal = normal;
         self.state.edge_flag = edge;
@@ -314,7 +334,7 @@ impl Context {
             return;
         };
         let indices: Vec<u32> = (first as u32..end).collect();
-        self.draw_indices("glDrawArrays", mode, &indices);
+        self.draw_indices("glDrawArrays", mode, &indices, false);
     }
 
     /// `glDrawElements`, and `glDrawRangeElements` with its `end`: GL may read the
@@ -346,7 +366,7 @@ impl Context {
                 return;
             }
         }
-        self.draw_indices(function, mode, &idx);
+        self.draw_indices(function, mode, &idx, true);
     }
 
     /// The `count` indices of type `ty` in `block`; `None` after an error.

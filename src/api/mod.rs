@@ -30,4 +30,4 @@ pub mod vertex_array;
 
 pub use context::{Context, ContextError, MemoryError, Unmodelled};
 pub use functions::Gl;
-pub use rust_api::{GlError, Primitive};
+pub use rust_api::{ArrayType, GlArrays, GlError, IndexType, Primitive, VertexArrays};

@@ -255,7 +255,10 @@ impl Context {
             GL_POINT_SIZE_RANGE | GL_LINE_WIDTH_RANGE => GetValue::Float(vec![1.0, 255.0]),
             GL_EDGE_FLAG => GetValue::Bool(vec![st.edge_flag]),
             _ => {
-                if let Some(v) = self.get_client(pname).or_else(|| self.get_list_state(pname)) {
+                if let Some(v) = self
+                    .get_client(pname)
+                    .or_else(|| self.get_list_state(pname))
+                {
                     return Some(v);
                 }
                 // Capabilities are queryable through glGet too (GL 1.5 section 6.1.1).

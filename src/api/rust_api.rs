@@ -1,5 +1,5 @@
 //! The idiomatic side of the API: GL errors as a Rust `Result`, typed primitive and
-//! capability names, and saving the picture. Everything here is a thin layer over the
+//! capability names, vertex arrays from slices ([`VertexArrays`]), and saving the picture. Everything here is a thin layer over the
 //! GL-named [`Gl`](crate::Gl) methods, which stay the reference.
 
 use super::context::Context;
@@ -139,6 +139,145 @@ impl Context {
     pub fn save_png(&self, path: impl AsRef<std::path::Path>) -> Result<(), image::ImageError> {
         self.to_image()
             .save_with_format(path, image::ImageFormat::Png)
+    }
+}
+
+/// A C scalar type a vertex array can hold, with its GL type enum.
+pub trait ArrayType: crate::gl::memory::MemoryValue {
+    /// `GL_FLOAT` for `f32`, …
+    const GL_TYPE: GLenum;
+}
+
+/// An index type of `glDrawElements`.
+pub trait IndexType: ArrayType {}
+
+macro_rules! array_types {
+    ($($t:ty => $e:ident),*) => {$(
+        impl ArrayType for $t {
+            const GL_TYPE: GLenum = $e;
+        }
+    )*};
+}
+array_types!(f32 => GL_FLOAT, f64 => GL_DOUBLE, i8 => GL_BYTE, u8 => GL_UNSIGNED_BYTE,
+    i16 => GL_SHORT, u16 => GL_UNSIGNED_SHORT, i32 => GL_INT, u32 => GL_UNSIGNED_INT);
+impl IndexType for u8 {}
+impl IndexType for u16 {}
+impl IndexType for u32 {}
+
+/// One array of a [`VertexArrays`] draw.
+#[derive(Clone, Debug)]
+struct ArraySpec {
+    cap: GLenum,
+    size: i32,
+    ty: GLenum,
+    memory: ClientMemory,
+}
+
+/// Vertex arrays given as Rust slices for one draw (GL 1.5 section 2.8), with no raw
+/// pointers: the slices are read when the arrays are given, and the draw uses exactly
+/// these arrays. The context's own array state is saved before the draw and restored
+/// after it (`glPushClientAttrib`/`glPopClientAttrib`), so nothing leaks into later
+/// draws. GL errors are reported by `glGetError` as for any call.
+///
+/// ```
+/// use minigl::{gl::*, Context, Gl, GlArrays, Primitive};
+/// let mut gl = Context::new(16, 16).unwrap();
+/// let positions = [-1.0f32, -1.0, 1.0, -1.0, 0.0, 1.0];
+/// let colours = [255u8, 0, 0, 0, 255, 0, 0, 0, 255];
+/// gl.arrays()
+///     .vertex(2, &positions)
+///     .color(3, &colours)
+///     .draw_elements(Primitive::Triangles, &[0u16, 1, 2]);
+/// assert_eq!(gl.get_error(), GL_NO_ERROR);
+/// assert!(!gl.client_arrays().vertex.enabled, "the array state is restored");
+/// assert_ne!(&gl.color_buffer()[(8 * 16 + 8) * 4..][..4], &[0, 0, 0, 0]);
+/// ```
+pub struct VertexArrays<'g, G: crate::Gl + ?Sized> {
+    gl: &'g mut G,
+    arrays: Vec<ArraySpec>,
+}
+
+/// [`VertexArrays`] for every [`Gl`](crate::Gl): `gl.arrays().vertex(3, &p).draw_arrays(…)`.
+pub trait GlArrays: crate::Gl {
+    /// Starts a draw from vertex arrays given as slices.
+    fn arrays(&mut self) -> VertexArrays<'_, Self> {
+        VertexArrays {
+            gl: self,
+            arrays: Vec::new(),
+        }
+    }
+}
+
+impl<G: crate::Gl + ?Sized> GlArrays for G {}
+
+impl<G: crate::Gl + ?Sized> VertexArrays<'_, G> {
+    fn with<T: ArrayType>(mut self, cap: GLenum, size: i32, data: &[T]) -> Self {
+        self.arrays.push(ArraySpec {
+            cap,
+            size,
+            ty: T::GL_TYPE,
+            memory: ClientMemory::from_slice(data),
+        });
+        self
+    }
+
+    /// `glVertexPointer(size, T, 0, data)`: `size` components a vertex.
+    pub fn vertex<T: ArrayType>(self, size: i32, data: &[T]) -> Self {
+        self.with(GL_VERTEX_ARRAY, size, data)
+    }
+
+    /// `glNormalPointer(T, 0, data)`: three components a vertex.
+    pub fn normal<T: ArrayType>(self, data: &[T]) -> Self {
+        self.with(GL_NORMAL_ARRAY, 3, data)
+    }
+
+    /// `glColorPointer(size, T, 0, data)`.
+    pub fn color<T: ArrayType>(self, size: i32, data: &[T]) -> Self {
+        self.with(GL_COLOR_ARRAY, size, data)
+    }
+
+    /// `glEdgeFlagPointer(0, data)`.
+    pub fn edge_flag(self, data: &[bool]) -> Self {
+        let bytes: Vec<u8> = data.iter().map(|&b| u8::from(b)).collect();
+        self.with(GL_EDGE_FLAG_ARRAY, 1, &bytes)
+    }
+
+    /// Sets exactly these arrays, runs `draw`, restores the previous array state.
+    fn run(self, draw: impl FnOnce(&mut G)) {
+        let gl = self.gl;
+        gl.push_client_attrib(GL_CLIENT_VERTEX_ARRAY_BIT);
+        for cap in [
+            GL_VERTEX_ARRAY,
+            GL_NORMAL_ARRAY,
+            GL_COLOR_ARRAY,
+            GL_EDGE_FLAG_ARRAY,
+            GL_TEXTURE_COORD_ARRAY,
+        ] {
+            gl.disable_client_state(cap);
+        }
+        for a in &self.arrays {
+            match a.cap {
+                GL_VERTEX_ARRAY => gl.vertex_pointer(a.size, a.ty, 0, &a.memory),
+                GL_NORMAL_ARRAY => gl.normal_pointer(a.ty, 0, &a.memory),
+                GL_COLOR_ARRAY => gl.color_pointer(a.size, a.ty, 0, &a.memory),
+                _ => gl.edge_flag_pointer(0, &a.memory),
+            }
+            gl.enable_client_state(a.cap);
+        }
+        draw(gl);
+        gl.pop_client_attrib();
+    }
+
+    /// `glDrawArrays(mode, first, count)`.
+    pub fn draw_arrays(self, mode: Primitive, first: i32, count: i32) {
+        self.run(|gl| gl.draw_arrays(mode.into(), first, count));
+    }
+
+    /// `glDrawElements(mode, indices.len(), I, indices)`.
+    pub fn draw_elements<I: IndexType>(self, mode: Primitive, indices: &[I]) {
+        let block = ClientMemory::from_slice(indices);
+        let count = i32::try_from(indices.len()).unwrap_or(i32::MAX);
+        self.run(|gl| gl.draw_elements(mode.into(), count, I::GL_TYPE, &block));
     }
 }
 

@@ -85,7 +85,10 @@ fn value_text(e: Elem, b: &[u8]) -> String {
     match e {
         Elem::F32 => {
             let a = arr(4);
-            float_text(f64::from(f32::from_ne_bytes([a[0], a[1], a[2], a[3]])), true)
+            float_text(
+                f64::from(f32::from_ne_bytes([a[0], a[1], a[2], a[3]])),
+                true,
+            )
         }
         Elem::F64 => float_text(f64::from_ne_bytes(arr(8)), false),
         Elem::I32 => i32::from_ne_bytes([b[0], b[1], b[2], b[3]]).to_string(),

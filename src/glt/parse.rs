@@ -813,14 +813,16 @@ impl<'a> LineParser<'a> {
                                 i += 1;
                                 break;
                             }
-                            Some(u) => return Err(self.err(
-                                K::Syntax,
-                                u.col,
-                                format!(
+                            Some(u) => {
+                                return Err(self.err(
+                                    K::Syntax,
+                                    u.col,
+                                    format!(
                                     "unexpected `{}`: a list of blocks holds only blocks in braces",
                                     u.tok.text()
                                 ),
-                            )),
+                                ))
+                            }
                             None => {
                                 return Err(self.err(
                                     K::Syntax,

@@ -423,11 +423,62 @@ pub fn memory_probe(w: Workload) -> Result<Memory, String> {
     })
 }
 
+/// The memory probe's name for one long primitive ([`long_primitive_probe`]).
+pub const LONG_PRIMITIVE: &str = "long-primitive";
+
+/// Vertices of the long primitive: one `glBegin(GL_TRIANGLES)` of them.
+pub const LONG_PRIMITIVE_VERTICES: u32 = 3_000_000;
+
+/// Measures one `glBegin(GL_TRIANGLES)` of [`LONG_PRIMITIVE_VERTICES`] small triangles
+/// on a 256×256 context as [`memory_probe`] measures a workload: minigl draws a long
+/// primitive in the pieces Mesa's immediate-mode buffer cuts it into, so its memory
+/// does not grow with the primitive.
+pub fn long_primitive_probe() -> Result<Memory, String> {
+    std::fs::write("/proc/self/clear_refs", "5")
+        .map_err(|e| format!("/proc/self/clear_refs: {e}"))?;
+    let base = proc_status_bytes("VmRSS")?;
+    let size = 256;
+    let mut ctx = Context::new(size, size).map_err(|e| e.to_string())?;
+    ctx.begin(minigl::gl::GL_TRIANGLES);
+    for i in 0..LONG_PRIMITIVE_VERTICES {
+        let x = ((i / 3) % 64) as f32 / 32.0 - 1.0;
+        ctx.vertex2f(
+            x + [0.0, 0.03, 0.0][i as usize % 3],
+            [0.0, 0.0, 0.03][i as usize % 3],
+        );
+    }
+    ctx.end();
+    let peak = proc_status_bytes("VmHWM")?;
+    drop(ctx);
+    Ok(Memory {
+        peak_bytes: peak.saturating_sub(base),
+        framebuffer_bytes: u64::from(size) * u64::from(size) * 8,
+    })
+}
+
+/// The long primitive's line under the table: peak memory above the framebuffer and
+/// per million vertices.
+pub fn long_primitive_line(m: Memory) -> String {
+    let above = m.peak_bytes.saturating_sub(m.framebuffer_bytes) as f64 / 1048576.0;
+    let millions = f64::from(LONG_PRIMITIVE_VERTICES) / 1e6;
+    format!(
+        "one glBegin(GL_TRIANGLES) of {millions} million vertices: {:.1} MiB peak, {above:.1} MiB \
+         above the framebuffer, {:.2} MiB per million vertices\n",
+        m.peak_bytes as f64 / 1048576.0,
+        m.peak_bytes as f64 / 1048576.0 / millions
+    )
+}
+
 /// Runs [`memory_probe`] in a child process (this executable, `bench --memory-probe W`).
 fn memory_in_child(w: Workload) -> Result<Memory, String> {
+    memory_probe_in_child(w.name())
+}
+
+/// Runs the memory probe `name` in a child process.
+fn memory_probe_in_child(name: &str) -> Result<Memory, String> {
     let exe = std::env::current_exe().map_err(|e| format!("this executable: {e}"))?;
     let out = std::process::Command::new(exe)
-        .args(["bench", "--memory-probe", w.name()])
+        .args(["bench", "--memory-probe", name])
         .output()
         .map_err(|e| format!("memory probe: {e}"))?;
     let text = String::from_utf8_lossy(&out.stdout);
@@ -681,6 +732,11 @@ pub fn to_table(rows: &[Row]) -> String {
 
 /// `minigl bench`.
 pub fn run_bench(args: &BenchArgs) -> Result<ExitCode, String> {
+    if args.memory_probe.as_deref() == Some(LONG_PRIMITIVE) {
+        let m = long_primitive_probe()?;
+        println!("memory {} {}", m.peak_bytes, m.framebuffer_bytes);
+        return Ok(ExitCode::SUCCESS);
+    }
     if let Some(name) = &args.memory_probe {
         let w = Workload::ALL
             .into_iter()
@@ -695,6 +751,10 @@ pub fn run_bench(args: &BenchArgs) -> Result<ExitCode, String> {
         println!("{}", to_json(&rows));
     } else {
         print!("{}{}", to_table(&rows), memory_lines(&rows));
+        match memory_probe_in_child(LONG_PRIMITIVE) {
+            Ok(m) => print!("{}", long_primitive_line(m)),
+            Err(e) => eprintln!("minigl bench: {e}"),
+        }
     }
     if let Some(dir) = &args.report {
         let files = write_report(dir, &rows)?;

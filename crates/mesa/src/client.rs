@@ -79,7 +79,6 @@ impl MesaContext {
     }
 }
 
-
 /// Calls the mirror receives besides the `gl*Pointer` calls (which have their own
 /// methods): those that change the client state, `glBegin`/`glEnd` and display lists.
 pub(crate) const fn mirrored(name: &str) -> bool {

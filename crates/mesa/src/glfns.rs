@@ -144,10 +144,13 @@ macro_rules! mesa_method {
     };
     (get_error $c:literal ($($p:ident : $k:ident $t:tt),*) -> $ret:ty) => {
         fn get_error(&mut self) -> GLenum {
-            if self.pending_error != 0 {
-                return std::mem::take(&mut self.pending_error);
+            if self.pending_error == 0 || self.mirror.inside_begin_end_state() {
+                return call!(self, get_error());
             }
-            call!(self, get_error())
+            // The refused call's error came first: errors Mesa raised since are
+            // dropped, as GL keeps only the first (GL 1.5 section 2.5).
+            let _ = call!(self, get_error());
+            std::mem::take(&mut self.pending_error)
         }
     };
     (array_element $c:literal ($($p:ident : $k:ident $t:tt),*)) => {
@@ -442,9 +445,9 @@ impl MesaContext {
         zero: &mut dyn FnMut(&mut MesaContext),
     ) -> bool {
         let (size, clamp) = match ty {
-            0x1401 => (1, 0xFF),        // GL_UNSIGNED_BYTE
-            0x1403 => (2, 0xFFFF),      // GL_UNSIGNED_SHORT
-            0x1405 => (4, u32::MAX),    // GL_UNSIGNED_INT
+            0x1401 => (1, 0xFF),     // GL_UNSIGNED_BYTE
+            0x1403 => (2, 0xFFFF),   // GL_UNSIGNED_SHORT
+            0x1405 => (4, u32::MAX), // GL_UNSIGNED_INT
             _ => return true,
         };
         if count <= 0 {
@@ -454,7 +457,11 @@ impl MesaContext {
         let Some(bytes) = indices.get(0, n * size) else {
             self.refuse(
                 function,
-                format!("{n} indices need {} bytes; the block holds {}", n * size, indices.len()),
+                format!(
+                    "{n} indices need {} bytes; the block holds {}",
+                    n * size,
+                    indices.len()
+                ),
                 zero,
             );
             return false;

@@ -10,9 +10,12 @@ use std::collections::HashSet;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+mod arrays;
 mod extreme;
 mod lecture;
 mod lighting;
+mod lists;
+mod long;
 mod primitives;
 mod raster;
 mod state;
@@ -76,6 +79,13 @@ impl Builder {
             header,
             body: String::new(),
         }
+    }
+
+    /// Makes the case SHADED (its `about` names the cause).
+    pub fn shaded(mut self) -> Builder {
+        self.class = Class::Shaded;
+        self.header = self.header.replacen("# class: EXACT", "# class: SHADED", 1);
+        self
     }
 
     /// Records why the case is not EXACT or SHADED (a spec section).
@@ -290,6 +300,9 @@ pub fn generate(seed: u64) -> Vec<GenCase> {
     all.extend(state::cases());
     all.extend(extreme::cases());
     all.extend(lecture::cases());
+    all.extend(arrays::cases());
+    all.extend(lists::cases());
+    all.extend(long::cases());
     all
 }
 
