@@ -66,9 +66,10 @@ impl DisplayLists {
 
     /// Whether the list under construction also executes.
     pub fn executes(&self) -> bool {
-        self.compiling
-            .as_ref()
-            .map_or(true, |c| c.mode == GL_COMPILE_AND_EXECUTE)
+        match &self.compiling {
+            Some(c) => c.mode == GL_COMPILE_AND_EXECUTE,
+            None => true,
+        }
     }
 
     /// Runs calls that are not to be compiled (a compiled draw's calls executed in

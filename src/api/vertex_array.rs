@@ -296,6 +296,7 @@ impl Context {
 
     /// A `gl*Pointer`: Mesa checks the stride, then the type, then the size
     /// (`validate_array`, `validate_array_format`).
+    #[allow(clippy::too_many_arguments)]
     fn set_pointer(
         &mut self,
         func: &'static str,

@@ -47,7 +47,7 @@ impl ClientMemory {
 
     /// A copy of `values`, laid out as C lays out the array.
     pub fn from_slice<T: MemoryValue>(values: &[T]) -> ClientMemory {
-        let mut bytes = Vec::with_capacity(values.len() * std::mem::size_of::<T>());
+        let mut bytes = Vec::with_capacity(std::mem::size_of_val(values));
         for &v in values {
             v.put(&mut bytes);
         }

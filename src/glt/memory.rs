@@ -8,7 +8,7 @@ use crate::gl::*;
 
 /// The C types of the values of client-memory parameter `index` of `func`, one record
 /// (the values repeat record after record).
-pub(crate) fn record(func: &Signature, args: &[Arg], index: usize) -> Vec<Elem> {
+pub fn record(func: &Signature, args: &[Arg], index: usize) -> Vec<Elem> {
     let layout = match func.params.get(index) {
         Some(super::Param::Memory(l) | super::Param::Memories(l)) => *l,
         _ => return vec![Elem::U8],
@@ -62,7 +62,7 @@ fn interleaved_record(format: GLenum, stride: usize) -> Vec<Elem> {
 }
 
 /// Appends value `v` as C type `e` in the machine's byte order.
-pub(crate) fn encode(e: Elem, v: f64, out: &mut Vec<u8>) {
+pub fn encode(e: Elem, v: f64, out: &mut Vec<u8>) {
     match e {
         Elem::F32 => out.extend((v as f32).to_ne_bytes()),
         Elem::F64 => out.extend(v.to_ne_bytes()),

@@ -1,9 +1,10 @@
-//! `.glt` call streams: parse, write, replay and record (see `shared/spec/callstream.md`).
+//! `.glt` call streams: parse, write, replay and record (see `docs/glt.md`).
 
 mod call;
 mod error;
 mod format;
 mod memory;
+pub use memory::{encode as encode_value, record as memory_record};
 mod parse;
 pub(crate) mod recorder;
 mod replay;

@@ -1,4 +1,4 @@
-//! `.glt` text to [`Stream`]: the syntax of `shared/spec/callstream.md`.
+//! `.glt` text to [`Stream`]: the syntax of `docs/glt.md`.
 //!
 //! Every argument is checked against the function's [`Param`] kinds, so a
 //! replayer can convert the [`Arg`]s to C types without further checks.

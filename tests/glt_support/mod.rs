@@ -68,6 +68,15 @@ macro_rules! log_arg {
         }
         format!("out[{}]", $p.len())
     }};
+    (mem, $p:ident, $n:expr) => {
+        format!("{:?}", $p.bytes())
+    };
+    (mems, $p:ident, $n:expr) => {
+        format!(
+            "{:?}",
+            $p.iter().map(|m| m.bytes().to_vec()).collect::<Vec<_>>()
+        )
+    };
 }
 
 macro_rules! log_gl {
@@ -139,6 +148,7 @@ pub fn int_for(r: &mut Lcg, ty: Param) -> i64 {
         Param::Short => r.range(i16::MIN as i64, i16::MAX as i64),
         Param::Byte => r.range(-128, 127),
         Param::UByte => r.range(0, 255),
+        Param::UInt => r.range(0, u32::MAX as i64),
         _ => unreachable!(),
     }
 }
@@ -151,6 +161,8 @@ pub fn elem_value(r: &mut Lcg, e: Elem, exact: bool) -> f64 {
         Elem::I16 => r.range(i16::MIN as i64, i16::MAX as i64) as f64,
         Elem::I8 => r.range(-128, 127) as f64,
         Elem::U8 | Elem::Bool => r.range(0, 255) as f64,
+        Elem::U16 => r.range(0, 65535) as f64,
+        Elem::U32 => r.range(0, u32::MAX as i64) as f64,
     }
 }
 
@@ -191,8 +203,26 @@ pub fn random_call(r: &mut Lcg, sig: &'static Signature, line: usize, exact: boo
                         }
                         _ => unreachable!(),
                     },
+                    // The count argument comes later; it is set to this length there.
+                    Count::ByArg(_) => r.below(4) as usize,
                 };
                 Arg::Array((0..n).map(|_| elem_value(r, e, exact)).collect())
+            }
+            Param::Memory(_) | Param::Memories(_) => {
+                let record = minigl::glt::memory_record(sig, &args, i);
+                let block = |r: &mut Lcg| {
+                    let mut bytes = Vec::new();
+                    for k in 0..r.below(9) as usize {
+                        let e = record[k % record.len()];
+                        minigl::glt::encode_value(e, elem_value(r, e, true), &mut bytes);
+                    }
+                    minigl::gl::ClientMemory::from_bytes(&bytes)
+                };
+                if matches!(p, Param::Memories(_)) {
+                    Arg::Memories((0..r.below(3)).map(|_| block(r)).collect())
+                } else {
+                    Arg::Memory(block(r))
+                }
             }
             Param::Out(_, count) => {
                 let n = match count {
@@ -214,6 +244,7 @@ pub fn random_call(r: &mut Lcg, sig: &'static Signature, line: usize, exact: boo
                         Arg::Int(v) => pname_count(sig.name, v as u32).unwrap_or(0),
                         _ => unreachable!(),
                     },
+                    Count::ByArg(_) => 0,
                 };
                 Arg::Out(n)
             }
@@ -234,6 +265,14 @@ pub fn random_call(r: &mut Lcg, sig: &'static Signature, line: usize, exact: boo
             p => Arg::Int(int_for(r, p)),
         };
         args.push(arg);
+    }
+    // A count that sizes earlier arrays (glMultiDraw*): the arrays' length.
+    for (i, p) in sig.params.iter().enumerate() {
+        if let Param::Array(_, Count::ByArg(ci)) = *p {
+            if let Arg::Array(v) = &args[i] {
+                args[ci] = Arg::Int(v.len() as i64);
+            }
+        }
     }
     Call {
         func: sig,

@@ -76,6 +76,16 @@ macro_rules! log_arg {
         let _ = &$p;
         LogArg::Out
     }};
+    (mem, $p:ident) => {
+        LogArg::Arr($p.bytes().iter().map(|&v| f64::from(v)).collect())
+    };
+    (mems, $p:ident) => {
+        LogArg::Arr(
+            $p.iter()
+                .flat_map(|m| m.bytes().iter().map(|&v| f64::from(v)))
+                .collect(),
+        )
+    };
 }
 
 macro_rules! impl_log {
