@@ -58,11 +58,13 @@ pub fn glt(data: &[u8]) {
             assert_eq!(ctx.color_buffer().len(), pixels * 4);
         }
         Err(e) => {
-            // Only an unmodelled call may stop a replay of a parsed stream; its message
-            // names the line.
+            // Only an unmodelled call, or a draw reading past its client memory, may
+            // stop a replay of a parsed stream; the message names the line.
             let message = e.to_string();
             assert!(
-                message.contains("outside the modelled subset"),
+                e.line().is_some()
+                    && (message.contains("outside the modelled subset")
+                        || message.contains("its client memory")),
                 "unexpected replay error: {message}"
             );
         }

@@ -87,21 +87,28 @@ fn int_text(func: &Signature, index: usize, param: Param, v: i64) -> String {
             Some(name) => name.to_string(),
             None => format!("0x{e:04X}"),
         },
-        (Param::Bitfield, Some(bits)) => bitfield_text(bits),
+        (Param::Bitfield, Some(bits)) => bitfield_text_for(func.name, bits),
         (Param::Bool, Some(0)) => "GL_FALSE".to_string(),
         (Param::Bool, Some(1)) => "GL_TRUE".to_string(),
         _ => v.to_string(),
     }
 }
 
+/// The bits of `func`'s bitfield by name: `glPushClientAttrib` takes the
+/// `GL_CLIENT_*` bits, every other function the others.
+fn bitfield_text_for(func: &str, bits: u32) -> String {
+    let client = func == "glPushClientAttrib";
+    bitfield_names(bits, |n| n.starts_with("GL_CLIENT_") == client)
+}
+
 /// `GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT`; bits without a name in hex.
-pub(crate) fn bitfield_text(bits: u32) -> String {
+fn bitfield_names(bits: u32, fits: impl Fn(&str) -> bool) -> String {
     if bits == 0 {
         return "0".to_string();
     }
     let mut names: Vec<(&str, u32)> = ENUM_NAMES
         .iter()
-        .filter(|(n, v)| n.ends_with("_BIT") && v.count_ones() == 1)
+        .filter(|(n, v)| n.ends_with("_BIT") && v.count_ones() == 1 && fits(n))
         .copied()
         .collect();
     names.sort_by_key(|e| std::cmp::Reverse(e.1));

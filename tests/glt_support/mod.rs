@@ -190,6 +190,7 @@ pub fn float64(r: &mut Lcg) -> f64 {
 /// A random call of `sig` as the parser would build it (Out lengths included).
 pub fn random_call(r: &mut Lcg, sig: &'static Signature, line: usize, exact: bool) -> Call {
     let mut args: Vec<Arg> = Vec::new();
+    let mut by_arg: Option<usize> = None;
     for (i, p) in sig.params.iter().enumerate() {
         let arg = match *p {
             Param::Float => Arg::Float(float32(r, exact)),
@@ -204,7 +205,7 @@ pub fn random_call(r: &mut Lcg, sig: &'static Signature, line: usize, exact: boo
                         _ => unreachable!(),
                     },
                     // The count argument comes later; it is set to this length there.
-                    Count::ByArg(_) => r.below(4) as usize,
+                    Count::ByArg(_) => *by_arg.get_or_insert_with(|| r.below(4) as usize),
                 };
                 Arg::Array((0..n).map(|_| elem_value(r, e, exact)).collect())
             }

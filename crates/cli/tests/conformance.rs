@@ -133,6 +133,16 @@ const ENUMS_NOT_IN_THE_CORPUS: &[&str] = &[
     "GL_UNSIGNED_INT",
     "GL_FLOAT",
     "GL_DOUBLE",
+    // Vertex array formats outside the modelled subset: interleaved formats with
+    // texture coordinates, BGRA colour arrays.
+    "GL_T2F_V3F",
+    "GL_T4F_V4F",
+    "GL_T2F_C4UB_V3F",
+    "GL_T2F_C3F_V3F",
+    "GL_T2F_N3F_V3F",
+    "GL_T2F_C4F_N3F_V3F",
+    "GL_T4F_C4F_N3F_V4F",
+    "GL_BGRA",
     // minigl extensions.
     "GL_PHONG_WIN",
     "GL_PHONG_HINT_WIN",

@@ -279,6 +279,18 @@ fn state() -> Vec<GenCase> {
             include_str!("arrays_draw_errors.glt"),
         ),
         text_case(
+            "arrays/client-attrib-stack",
+            "glPushClientAttrib/glPopClientAttrib: GL_CLIENT_VERTEX_ARRAY_BIT saves the arrays, GL_CLIENT_PIXEL_STORE_BIT does not, the depth and its limit (GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW)",
+            16,
+            include_str!("arrays_client_stack.glt"),
+        ),
+        text_case(
+            "arrays/more-state",
+            "state the draws do not use: texture coordinate arrays (kept, texturing off), half-float and packed array types, the index, fog and secondary colour arrays disabled, the edge flag",
+            16,
+            include_str!("arrays_more_state.glt"),
+        ),
+        text_case(
             "arrays/client-begin-end",
             "client-state calls between glBegin and glEnd are GL_INVALID_OPERATION and change nothing; glArrayElement is allowed",
             16,
