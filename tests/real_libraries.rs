@@ -187,3 +187,100 @@ fn glu_extension_string_is_minigls_own() {
     assert_eq!(r.segments[0], vec!["string ".to_string()]);
     assert_eq!(hex(1.0f32), "f:3f800000");
 }
+
+/// Every freeglut shape, solid and wire, with edge cases: nothing to draw, zero and
+/// negative sizes, NaN, more than 65535 vertices (the 16-bit indices wrap), and the
+/// teaset at several sizes (freeglut keeps the normals of each shape's first call).
+fn glut_commands() -> Vec<Command> {
+    use minigl::glt::Arg::{Array as A, Float as F, Int as I};
+    let mut cmds = Vec::new();
+    let mut both = |name: &'static str, args: Vec<minigl::glt::Arg>| {
+        for kind in ["glutSolid", "glutWire"] {
+            let full: &'static str = Box::leak(format!("{kind}{name}").into_boxed_str());
+            cmds.push(Command::Glut(full, args.clone()));
+        }
+    };
+    for (r, a, b) in [
+        (1.0, 20, 16),
+        (0.5, 3, 2),
+        (1.0, 1, 2),
+        (1.0, 0, 5),
+        (1.0, 5, 1),
+        (2.0, 7, 30),
+        (0.7, 300, 230),
+        (-1.0, 6, 4),
+        (f64::NAN, 4, 3),
+    ] {
+        both("Sphere", vec![F(r), I(a), I(b)]);
+    }
+    for (b0, h, a, b) in [
+        (1.0, 2.0, 12, 4),
+        (0.5, 1.0, 3, 1),
+        (1.0, 0.0, 8, 2),
+        (0.0, 1.0, 8, 2),
+        (1.0, 1.0, 0, 3),
+        (1.0, 1.0, 5, 0),
+        (1.0, -1.0, 6, 2),
+        (0.3, 0.9, 300, 220),
+    ] {
+        both("Cone", vec![F(b0), F(h), I(a), I(b)]);
+        both("Cylinder", vec![F(b0), F(h), I(a), I(b)]);
+    }
+    for (r0, r1, a, b) in [
+        (0.3, 1.0, 12, 24),
+        (0.5, 1.0, 2, 2),
+        (0.2, 0.8, 1, 5),
+        (0.1, 1.0, 300, 250),
+        (-0.2, 1.0, 6, 8),
+    ] {
+        both("Torus", vec![F(r0), F(r1), I(a), I(b)]);
+    }
+    for s in [1.0, 0.5, 2.0, -1.0, 0.0, f64::NAN] {
+        both("Cube", vec![F(s)]);
+    }
+    for shape in [
+        "Tetrahedron",
+        "Octahedron",
+        "Dodecahedron",
+        "Icosahedron",
+        "RhombicDodecahedron",
+    ] {
+        both(shape, vec![]);
+    }
+    for (l, o, s) in [
+        (0, [0.0, 0.0, 0.0], 1.0),
+        (1, [0.25, -0.5, 1.0], 0.7),
+        (3, [0.1, 0.2, 0.3], 1.3),
+        (-1, [0.0; 3], 1.0),
+        (16, [0.0; 3], 1.0),
+    ] {
+        both("SierpinskiSponge", vec![I(l), A(o.to_vec()), F(s)]);
+    }
+    // The teaset last: each shape's first size fixes its normals for the calls after.
+    for shape in ["Teapot", "Teacup", "Teaspoon"] {
+        for size in [0.3, 1.0, 0.3, 2.5, -1.0] {
+            both(shape, vec![F(size)]);
+        }
+    }
+    cmds
+}
+
+#[test]
+fn glut_issues_the_calls_freeglut_issues() {
+    let cmds = glut_commands();
+    let Some(report) = compare(&cmds) else {
+        return;
+    };
+    eprintln!("{}", report.summary());
+    assert!(
+        report.calls > 5_000,
+        "too few calls compared: {}",
+        report.calls
+    );
+    assert!(
+        report.array_vertices > 1_000_000,
+        "too few array vertices compared: {}",
+        report.array_vertices
+    );
+    report.assert_identical();
+}

@@ -2,8 +2,10 @@
 //! trait, the recorder and the Mesa replayer.
 //!
 //! Each entry is `method "glName" (param: KIND TYPE, ...) -> RET;` where KIND is
-//! `val` (a scalar passed by value), `in` (a `const T *` array, `&[T]` in Rust) or
-//! `out` (a `T *` result array, `&mut [T]` in Rust). `for_each_gl_function!(m)`
+//! `val` (a scalar passed by value), `in` (a `const T *` array, `&[T]` in Rust),
+//! `out` (a `T *` result array, `&mut [T]` in Rust), `mem` (a `const GLvoid *` that GL
+//! reads as client memory, [`&ClientMemory`](crate::gl::ClientMemory) in Rust) or `mems`
+//! (`const GLvoid *const *`, `&[ClientMemory]`). `for_each_gl_function!(m)`
 //! calls the macro `m!` once with the whole list, so every consumer sees the same
 //! functions with the same C types, in the same order as
 //! [`SIGNATURES`](crate::glt::SIGNATURES).
@@ -61,6 +63,24 @@ macro_rules! for_each_gl_function {
             color4dv "glColor4dv" (v: in [GLdouble; 4]);
             color3ubv "glColor3ubv" (v: in [GLubyte; 3]);
             color4ubv "glColor4ubv" (v: in [GLubyte; 4]);
+            edge_flag "glEdgeFlag" (flag: val GLboolean);
+            edge_flagv "glEdgeFlagv" (flag: in [GLboolean; 1]);
+            vertex_pointer "glVertexPointer" (size: val GLint, ty: val GLenum, stride: val GLsizei, pointer: mem ClientMemory);
+            normal_pointer "glNormalPointer" (ty: val GLenum, stride: val GLsizei, pointer: mem ClientMemory);
+            color_pointer "glColorPointer" (size: val GLint, ty: val GLenum, stride: val GLsizei, pointer: mem ClientMemory);
+            edge_flag_pointer "glEdgeFlagPointer" (stride: val GLsizei, pointer: mem ClientMemory);
+            tex_coord_pointer "glTexCoordPointer" (size: val GLint, ty: val GLenum, stride: val GLsizei, pointer: mem ClientMemory);
+            enable_client_state "glEnableClientState" (array: val GLenum);
+            disable_client_state "glDisableClientState" (array: val GLenum);
+            array_element "glArrayElement" (i: val GLint);
+            draw_arrays "glDrawArrays" (mode: val GLenum, first: val GLint, count: val GLsizei);
+            draw_elements "glDrawElements" (mode: val GLenum, count: val GLsizei, ty: val GLenum, indices: mem ClientMemory);
+            draw_range_elements "glDrawRangeElements" (mode: val GLenum, start: val GLuint, end: val GLuint, count: val GLsizei, ty: val GLenum, indices: mem ClientMemory);
+            multi_draw_arrays "glMultiDrawArrays" (mode: val GLenum, first: in [GLint], count: in [GLsizei], drawcount: val GLsizei);
+            multi_draw_elements "glMultiDrawElements" (mode: val GLenum, count: in [GLsizei], ty: val GLenum, indices: mems ClientMemory, drawcount: val GLsizei);
+            interleaved_arrays "glInterleavedArrays" (format: val GLenum, stride: val GLsizei, pointer: mem ClientMemory);
+            push_client_attrib "glPushClientAttrib" (mask: val GLbitfield);
+            pop_client_attrib "glPopClientAttrib" ();
             matrix_mode "glMatrixMode" (mode: val GLenum);
             load_identity "glLoadIdentity" ();
             load_matrixf "glLoadMatrixf" (m: in [GLfloat; 16]);
@@ -110,6 +130,14 @@ macro_rules! for_each_gl_function {
             clear_color "glClearColor" (r: val GLclampf, g: val GLclampf, b: val GLclampf, a: val GLclampf);
             clear_depth "glClearDepth" (depth: val GLclampd);
             read_pixels "glReadPixels" (x: val GLint, y: val GLint, width: val GLsizei, height: val GLsizei, format: val GLenum, ty: val GLenum, pixels: out [GLubyte]);
+            new_list "glNewList" (list: val GLuint, mode: val GLenum);
+            end_list "glEndList" ();
+            call_list "glCallList" (list: val GLuint);
+            call_lists "glCallLists" (n: val GLsizei, ty: val GLenum, lists: mem ClientMemory);
+            list_base "glListBase" (base: val GLuint);
+            gen_lists "glGenLists" (range: val GLsizei) -> GLuint;
+            delete_lists "glDeleteLists" (list: val GLuint, range: val GLsizei);
+            is_list "glIsList" (list: val GLuint) -> GLboolean;
             flush "glFlush" ();
             finish "glFinish" ();
             enable "glEnable" (cap: val GLenum);
@@ -157,6 +185,34 @@ macro_rules! for_each_utility_function {
             glu_disk "gluDisk" (quad: val GLuint, inner: val GLdouble, outer: val GLdouble, slices: val GLint, loops: val GLint) => $crate::glu::handles::disk_of;
             glu_partial_disk "gluPartialDisk" (quad: val GLuint, inner: val GLdouble, outer: val GLdouble, slices: val GLint, loops: val GLint, start: val GLdouble, sweep: val GLdouble) => $crate::glu::handles::partial_disk_of;
             glu_delete_quadric "gluDeleteQuadric" (quad: val GLuint) => $crate::glu::handles::delete_quadric;
+            glut_solid_sphere "glutSolidSphere" (radius: val GLdouble, slices: val GLint, stacks: val GLint) => $crate::glut::solid_sphere;
+            glut_wire_sphere "glutWireSphere" (radius: val GLdouble, slices: val GLint, stacks: val GLint) => $crate::glut::wire_sphere;
+            glut_solid_cone "glutSolidCone" (base: val GLdouble, height: val GLdouble, slices: val GLint, stacks: val GLint) => $crate::glut::solid_cone;
+            glut_wire_cone "glutWireCone" (base: val GLdouble, height: val GLdouble, slices: val GLint, stacks: val GLint) => $crate::glut::wire_cone;
+            glut_solid_cylinder "glutSolidCylinder" (radius: val GLdouble, height: val GLdouble, slices: val GLint, stacks: val GLint) => $crate::glut::solid_cylinder;
+            glut_wire_cylinder "glutWireCylinder" (radius: val GLdouble, height: val GLdouble, slices: val GLint, stacks: val GLint) => $crate::glut::wire_cylinder;
+            glut_solid_torus "glutSolidTorus" (inner: val GLdouble, outer: val GLdouble, sides: val GLint, rings: val GLint) => $crate::glut::solid_torus;
+            glut_wire_torus "glutWireTorus" (inner: val GLdouble, outer: val GLdouble, sides: val GLint, rings: val GLint) => $crate::glut::wire_torus;
+            glut_solid_cube "glutSolidCube" (size: val GLdouble) => $crate::glut::solid_cube;
+            glut_wire_cube "glutWireCube" (size: val GLdouble) => $crate::glut::wire_cube;
+            glut_solid_teapot "glutSolidTeapot" (size: val GLdouble) => $crate::glut::solid_teapot;
+            glut_wire_teapot "glutWireTeapot" (size: val GLdouble) => $crate::glut::wire_teapot;
+            glut_solid_teacup "glutSolidTeacup" (size: val GLdouble) => $crate::glut::solid_teacup;
+            glut_wire_teacup "glutWireTeacup" (size: val GLdouble) => $crate::glut::wire_teacup;
+            glut_solid_teaspoon "glutSolidTeaspoon" (size: val GLdouble) => $crate::glut::solid_teaspoon;
+            glut_wire_teaspoon "glutWireTeaspoon" (size: val GLdouble) => $crate::glut::wire_teaspoon;
+            glut_solid_tetrahedron "glutSolidTetrahedron" () => $crate::glut::solid_tetrahedron;
+            glut_wire_tetrahedron "glutWireTetrahedron" () => $crate::glut::wire_tetrahedron;
+            glut_solid_octahedron "glutSolidOctahedron" () => $crate::glut::solid_octahedron;
+            glut_wire_octahedron "glutWireOctahedron" () => $crate::glut::wire_octahedron;
+            glut_solid_dodecahedron "glutSolidDodecahedron" () => $crate::glut::solid_dodecahedron;
+            glut_wire_dodecahedron "glutWireDodecahedron" () => $crate::glut::wire_dodecahedron;
+            glut_solid_icosahedron "glutSolidIcosahedron" () => $crate::glut::solid_icosahedron;
+            glut_wire_icosahedron "glutWireIcosahedron" () => $crate::glut::wire_icosahedron;
+            glut_solid_rhombic_dodecahedron "glutSolidRhombicDodecahedron" () => $crate::glut::solid_rhombic_dodecahedron;
+            glut_wire_rhombic_dodecahedron "glutWireRhombicDodecahedron" () => $crate::glut::wire_rhombic_dodecahedron;
+            glut_solid_sierpinski_sponge "glutSolidSierpinskiSponge" (levels: val GLint, offset: in [GLdouble; 3], scale: val GLdouble) => $crate::glut::solid_sierpinski_sponge;
+            glut_wire_sierpinski_sponge "glutWireSierpinskiSponge" (levels: val GLint, offset: in [GLdouble; 3], scale: val GLdouble) => $crate::glut::wire_sierpinski_sponge;
         }
     };
 }
@@ -180,6 +236,24 @@ macro_rules! gl_param_type {
     (out [$t:ty]) => {
         &mut [$t]
     };
+    (mem $t:ident) => {
+        &$crate::gl::ClientMemory
+    };
+    (mems $t:ident) => {
+        &[$crate::gl::ClientMemory]
+    };
+}
+
+/// The body of a provided GLU/GLUT method: the call's result when the C function
+/// returns one, else nothing (a refused GLUT shape's [`GlutError`](crate::glut::GlutError)
+/// is dropped, as C's `void` function has no way to say it).
+macro_rules! utility_body {
+    ($call:expr) => {{
+        let _ = $call;
+    }};
+    ($call:expr, $ret:ty) => {
+        $call
+    };
 }
 
 /// The GLU and GLUT calls as provided methods of [`Gl`].
@@ -187,8 +261,9 @@ macro_rules! define_utility_defaults {
     ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)? => $imp:path;)*) => {
         $(
             #[doc = concat!("`", $cname, "`, issued as the GL calls it makes (see [`", stringify!($imp), "`]).")]
+            #[allow(clippy::let_unit_value)]
             fn $method(&mut self $(, $p: $crate::gl_param_type!($kind $t))*) $(-> $ret)? {
-                $imp(self $(, $p)*)
+                utility_body!($imp(self $(, $p)*) $(, $ret)?)
             }
         )*
     };
@@ -207,6 +282,14 @@ macro_rules! define_gl_trait {
         /// The GLU and GLUT calls (`glu_sphere`, `glut_solid_teapot`, …) are provided
         /// methods that issue the GL calls libGLU and freeglut issue; they keep their
         /// state (quadrics, freeglut's caches) in [`Gl::utility_state`].
+        ///
+        /// Client memory (vertex arrays, `glDrawElements`' indices, `glCallLists`' names)
+        /// is passed as [`ClientMemory`](crate::gl::ClientMemory): an immutable block the
+        /// implementation keeps alive while its state points at it. GL reads the arrays
+        /// when it draws (GL 1.5 section 2.8), so a caller that holds C pointers copies the
+        /// bytes a draw reads into blocks and sets the pointers again before each draw; a
+        /// draw that would read past the end of a block (or from an enabled array without
+        /// one) draws nothing and sets `GL_INVALID_OPERATION`.
         #[allow(clippy::too_many_arguments)]
         pub trait Gl {
             $(

@@ -139,6 +139,8 @@ pub struct State {
     /// `GL_CURRENT_TEXTURE_COORDS` (GL 1.5 section 2.7): kept as state only, since
     /// texturing is outside the modelled subset.
     pub tex_coord: [f32; 4],
+    /// Current edge flag (`glEdgeFlag`, GL 1.5 section 2.6.2).
+    pub edge_flag: bool,
     /// Lights, materials, light model.
     pub lighting: LightingState,
     /// `GL_SHADE_MODEL`: `GL_FLAT`, `GL_SMOOTH` or `GL_PHONG_WIN`.
@@ -205,6 +207,7 @@ impl State {
             color: [1.0; 4],
             normal: [0.0, 0.0, 1.0],
             tex_coord: [0.0, 0.0, 0.0, 1.0],
+            edge_flag: true,
             lighting: LightingState {
                 enabled: false,
                 lights: std::array::from_fn(LightState::initial),

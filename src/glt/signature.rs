@@ -21,6 +21,51 @@ pub enum Elem {
     U8,
     /// `GLboolean`
     Bool,
+    /// `GLushort` (client memory only)
+    U16,
+    /// `GLuint` (client memory only)
+    U32,
+}
+
+impl Elem {
+    /// Bytes one value takes in client memory.
+    pub fn size(self) -> usize {
+        match self {
+            Elem::F64 => 8,
+            Elem::F32 | Elem::I32 | Elem::U32 => 4,
+            Elem::I16 | Elem::U16 => 2,
+            Elem::I8 | Elem::U8 | Elem::Bool => 1,
+        }
+    }
+
+    /// The C type a GL type enum names in client memory (`GL_FLOAT` → `GLfloat`):
+    /// Table 5.2's `GL_2_BYTES` … `GL_4_BYTES` and any enum GL rejects read as bytes.
+    pub fn of_gl_type(ty: u32) -> Elem {
+        use crate::gl::*;
+        match ty {
+            GL_BYTE => Elem::I8,
+            GL_SHORT => Elem::I16,
+            GL_UNSIGNED_SHORT | GL_HALF_FLOAT => Elem::U16,
+            GL_INT => Elem::I32,
+            GL_UNSIGNED_INT | GL_INT_2_10_10_10_REV | GL_UNSIGNED_INT_2_10_10_10_REV => Elem::U32,
+            GL_FLOAT => Elem::F32,
+            GL_DOUBLE => Elem::F64,
+            _ => Elem::U8,
+        }
+    }
+}
+
+/// How the values of a client-memory argument are typed (the block is written as
+/// values of these C types, in order, repeating).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Layout {
+    /// The C type named by the `GLenum` argument at this parameter index.
+    TypeArg(usize),
+    /// `glInterleavedArrays`: the records of the format at this parameter index, with
+    /// the stride at the next index (bytes beyond a record's components are `GLubyte`s).
+    Interleaved(usize),
+    /// Always this C type.
+    Fixed(Elem),
 }
 
 /// How many values an array parameter holds.
@@ -31,6 +76,8 @@ pub enum Count {
     /// Decided by the `pname` enum found at this parameter index
     /// (see [`pname_count`]).
     ByPname(usize),
+    /// The integer argument at this parameter index (`glMultiDrawArrays`' drawcount).
+    ByArg(usize),
 }
 
 /// One parameter of a GL function, in C order.
@@ -44,8 +91,6 @@ pub enum Param {
     Bool,
     /// `GLint`.
     Int,
-    /// `GLuint`: a name (a GLU quadric's number).
-    Uint,
     /// `GLsizei`.
     Sizei,
     /// `GLfloat` (also `GLclampf`).
@@ -58,6 +103,12 @@ pub enum Param {
     Byte,
     /// `GLubyte`.
     UByte,
+    /// `GLuint` (a display list's or a GLU quadric's number).
+    UInt,
+    /// `const GLvoid *` client memory, written inline as a block of values.
+    Memory(Layout),
+    /// `const GLvoid *const *`: several blocks (`glMultiDrawElements`), in braces.
+    Memories(Layout),
     /// `const T *` input array.
     Array(Elem, Count),
     /// `T *` output array of a query; not written in the stream, printed by the replayer.
@@ -73,8 +124,8 @@ pub enum Ret {
     Enum,
     /// `GLboolean` (glIsEnabled), or GLU's `GLint` `GL_TRUE`/`GL_FALSE` (gluProject).
     Bool,
-    /// `GLuint`: a name the call created (gluNewQuadric), printed as a number.
-    Name,
+    /// `GLuint`: a name (glGenLists, gluNewQuadric), printed as a number.
+    UInt,
     /// `const GLubyte *`: a C string or `NULL` (gluErrorString).
     Text,
 }
@@ -179,6 +230,25 @@ sigs! {
     "glColor4ubv": [arr(E::U8, 4)];
     // 2.7 Vertex specification: texture coordinates, kept as current state.
     "glTexCoord2f": [Float, Float];
+    // 2.6.2 Edge flag; 2.8 Vertex arrays.
+    "glEdgeFlag": [Bool];
+    "glEdgeFlagv": [arr(E::Bool, 1)];
+    "glVertexPointer": [Int, Enum, Sizei, Memory(Layout::TypeArg(1))];
+    "glNormalPointer": [Enum, Sizei, Memory(Layout::TypeArg(0))];
+    "glColorPointer": [Int, Enum, Sizei, Memory(Layout::TypeArg(1))];
+    "glEdgeFlagPointer": [Sizei, Memory(Layout::Fixed(E::Bool))];
+    "glTexCoordPointer": [Int, Enum, Sizei, Memory(Layout::TypeArg(1))];
+    "glEnableClientState": [Enum];
+    "glDisableClientState": [Enum];
+    "glArrayElement": [Int];
+    "glDrawArrays": [Enum, Int, Sizei];
+    "glDrawElements": [Enum, Sizei, Enum, Memory(Layout::TypeArg(2))];
+    "glDrawRangeElements": [Enum, UInt, UInt, Sizei, Enum, Memory(Layout::TypeArg(4))];
+    "glMultiDrawArrays": [Enum, Array(E::I32, Count::ByArg(3)), Array(E::I32, Count::ByArg(3)), Sizei];
+    "glMultiDrawElements": [Enum, Array(E::I32, Count::ByArg(4)), Enum, Memories(Layout::TypeArg(2)), Sizei];
+    "glInterleavedArrays": [Enum, Sizei, Memory(Layout::Interleaved(0))];
+    "glPushClientAttrib": [Bitfield];
+    "glPopClientAttrib": [];
     // 2.10 Coordinate transformations.
     "glMatrixMode": [Enum];
     "glLoadIdentity": [];
@@ -236,6 +306,15 @@ sigs! {
     // 5 Special functions.
     "glFlush": [];
     "glFinish": [];
+    // 5.4 Display lists.
+    "glNewList": [UInt, Enum];
+    "glEndList": [];
+    "glCallList": [UInt];
+    "glCallLists": [Sizei, Enum, Memory(Layout::TypeArg(1))];
+    "glListBase": [UInt];
+    "glGenLists": [Sizei] -> UInt;
+    "glDeleteLists": [UInt, Sizei];
+    "glIsList": [UInt] -> Bool;
     // 6 State and state requests.
     "glEnable": [Enum];
     "glDisable": [Enum];
@@ -258,16 +337,45 @@ sigs! {
     "gluUnProject4": [Double, Double, Double, Double, arr(E::F64, 16), arr(E::F64, 16), arr(E::I32, 4), Double, Double, Out(E::F64, Count::Fixed(4))] -> Bool;
     "gluErrorString": [Enum] -> Text;
     "gluGetString": [Enum] -> Text;
-    "gluNewQuadric": [] -> Name;
-    "gluQuadricNormals": [Uint, Enum];
-    "gluQuadricOrientation": [Uint, Enum];
-    "gluQuadricDrawStyle": [Uint, Enum];
-    "gluQuadricTexture": [Uint, Bool];
-    "gluSphere": [Uint, Double, Int, Int];
-    "gluCylinder": [Uint, Double, Double, Double, Int, Int];
-    "gluDisk": [Uint, Double, Double, Int, Int];
-    "gluPartialDisk": [Uint, Double, Double, Int, Int, Double, Double];
-    "gluDeleteQuadric": [Uint];
+    "gluNewQuadric": [] -> UInt;
+    "gluQuadricNormals": [UInt, Enum];
+    "gluQuadricOrientation": [UInt, Enum];
+    "gluQuadricDrawStyle": [UInt, Enum];
+    "gluQuadricTexture": [UInt, Bool];
+    "gluSphere": [UInt, Double, Int, Int];
+    "gluCylinder": [UInt, Double, Double, Double, Int, Int];
+    "gluDisk": [UInt, Double, Double, Int, Int];
+    "gluPartialDisk": [UInt, Double, Double, Int, Int, Double, Double];
+    "gluDeleteQuadric": [UInt];
+    // GLUT: freeglut 3.4's shapes.
+    "glutSolidSphere": [Double, Int, Int];
+    "glutWireSphere": [Double, Int, Int];
+    "glutSolidCone": [Double, Double, Int, Int];
+    "glutWireCone": [Double, Double, Int, Int];
+    "glutSolidCylinder": [Double, Double, Int, Int];
+    "glutWireCylinder": [Double, Double, Int, Int];
+    "glutSolidTorus": [Double, Double, Int, Int];
+    "glutWireTorus": [Double, Double, Int, Int];
+    "glutSolidCube": [Double];
+    "glutWireCube": [Double];
+    "glutSolidTeapot": [Double];
+    "glutWireTeapot": [Double];
+    "glutSolidTeacup": [Double];
+    "glutWireTeacup": [Double];
+    "glutSolidTeaspoon": [Double];
+    "glutWireTeaspoon": [Double];
+    "glutSolidTetrahedron": [];
+    "glutWireTetrahedron": [];
+    "glutSolidOctahedron": [];
+    "glutWireOctahedron": [];
+    "glutSolidDodecahedron": [];
+    "glutWireDodecahedron": [];
+    "glutSolidIcosahedron": [];
+    "glutWireIcosahedron": [];
+    "glutSolidRhombicDodecahedron": [];
+    "glutWireRhombicDodecahedron": [];
+    "glutSolidSierpinskiSponge": [Int, arr(E::F64, 3), Double];
+    "glutWireSierpinskiSponge": [Int, arr(E::F64, 3), Double];
 }
 
 /// The GLU calls besides `gluQuadric*` whose first argument is a quadric.
@@ -289,29 +397,18 @@ pub fn signature(name: &str) -> Option<&'static Signature> {
 pub const UNMODELLED: &[&str] = &[
     "glAccum",
     "glAlphaFunc",
-    "glArrayElement",
     "glBindTexture",
     "glBitmap",
     "glBlendColor",
     "glBlendEquation",
-    "glCallList",
-    "glCallLists",
     "glClearAccum",
     "glClearIndex",
     "glClearStencil",
-    "glColorPointer",
     "glCopyPixels",
     "glCopyTexImage2D",
-    "glDeleteLists",
     "glDeleteTextures",
-    "glDrawArrays",
     "glDrawBuffer",
-    "glDrawElements",
     "glDrawPixels",
-    "glEdgeFlag",
-    "glEnableClientState",
-    "glDisableClientState",
-    "glEndList",
     "glEvalCoord1f",
     "glEvalCoord2f",
     "glEvalMesh1",
@@ -321,23 +418,18 @@ pub const UNMODELLED: &[&str] = &[
     "glFogfv",
     "glFogi",
     "glFogiv",
-    "glGenLists",
     "glGenTextures",
     "glGetTexImage",
     "glIndexf",
     "glIndexi",
     "glInitNames",
-    "glInterleavedArrays",
     "glLineStipple",
-    "glListBase",
     "glLoadName",
     "glLogicOp",
     "glMap1f",
     "glMap2f",
     "glMapGrid1f",
     "glMapGrid2f",
-    "glNewList",
-    "glNormalPointer",
     "glPassThrough",
     "glPixelMapfv",
     "glPixelStoref",
@@ -347,11 +439,9 @@ pub const UNMODELLED: &[&str] = &[
     "glPixelZoom",
     "glPolygonStipple",
     "glPopAttrib",
-    "glPopClientAttrib",
     "glPopName",
     "glPrioritizeTextures",
     "glPushAttrib",
-    "glPushClientAttrib",
     "glPushName",
     "glRasterPos2f",
     "glRasterPos3f",
@@ -367,7 +457,6 @@ pub const UNMODELLED: &[&str] = &[
     "glTexCoord3f",
     "glTexCoord4f",
     "glTexCoord2fv",
-    "glTexCoordPointer",
     "glTexEnvf",
     "glTexEnvi",
     "glTexEnvfv",
@@ -380,7 +469,6 @@ pub const UNMODELLED: &[&str] = &[
     "glTexParameteri",
     "glTexParameterfv",
     "glTexSubImage2D",
-    "glVertexPointer",
     "glColor3i",
     "glColor3s",
     "glColor3b",
@@ -400,7 +488,6 @@ pub const UNMODELLED: &[&str] = &[
     "glGetTexParameterfv",
     "glGetLightiv",
     "glGetMaterialiv",
-    "glIsList",
     "glIsTexture",
     "gluBuild1DMipmaps",
     "gluBuild2DMipmaps",
@@ -456,6 +543,34 @@ pub fn pname_count(func: &str, pname: u32) -> Option<usize> {
 pub fn get_count(pname: u32) -> Option<usize> {
     use crate::gl::*;
     Some(match pname {
+        // Vertex arrays and display lists (GL 1.5 Tables 6.6-6.8, 6.31).
+        GL_VERTEX_ARRAY
+        | GL_NORMAL_ARRAY
+        | GL_COLOR_ARRAY
+        | GL_INDEX_ARRAY
+        | GL_TEXTURE_COORD_ARRAY
+        | GL_EDGE_FLAG_ARRAY
+        | GL_FOG_COORD_ARRAY
+        | GL_SECONDARY_COLOR_ARRAY
+        | GL_VERTEX_ARRAY_SIZE
+        | GL_VERTEX_ARRAY_TYPE
+        | GL_VERTEX_ARRAY_STRIDE
+        | GL_NORMAL_ARRAY_TYPE
+        | GL_NORMAL_ARRAY_STRIDE
+        | GL_COLOR_ARRAY_SIZE
+        | GL_COLOR_ARRAY_TYPE
+        | GL_COLOR_ARRAY_STRIDE
+        | GL_TEXTURE_COORD_ARRAY_SIZE
+        | GL_TEXTURE_COORD_ARRAY_TYPE
+        | GL_TEXTURE_COORD_ARRAY_STRIDE
+        | GL_EDGE_FLAG_ARRAY_STRIDE
+        | GL_EDGE_FLAG
+        | GL_CLIENT_ATTRIB_STACK_DEPTH
+        | GL_MAX_CLIENT_ATTRIB_STACK_DEPTH
+        | GL_LIST_BASE
+        | GL_LIST_INDEX
+        | GL_LIST_MODE
+        | GL_MAX_LIST_NESTING => 1,
         GL_MODELVIEW_MATRIX | GL_PROJECTION_MATRIX => 16,
         GL_CURRENT_COLOR
         | GL_VIEWPORT

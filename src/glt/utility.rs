@@ -1,7 +1,8 @@
 //! Stream-level checks of GLU and GLUT calls, made while parsing: a quadric number
 //! must be one that `gluNewQuadric` returned earlier in the stream and has not been
-//! deleted (in C it would be a dangling pointer), and a shape's counts must keep the
-//! replay finite.
+//! deleted (in C it would be a dangling pointer), a shape's counts must keep the
+//! replay finite, and a GLUT shape must be one freeglut draws without writing out of
+//! bounds (see [`crate::glut`]).
 
 use std::collections::BTreeMap;
 
@@ -66,6 +67,9 @@ impl StreamNames {
             if name == "gluDeleteQuadric" {
                 self.deleted.insert(q, call.line);
             }
+        }
+        if let Some((i, e)) = crate::glut::stream_problem(name, |i| int(call, i) as i32) {
+            return Err((i, K::OutOfRange, format!("{name}: {e}")));
         }
         let loops = match name {
             "gluCylinder" => Some(5),

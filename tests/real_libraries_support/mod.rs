@@ -93,7 +93,7 @@ impl Command {
                         Arg::Int(v) => s.push_str(&v.to_string()),
                         Arg::Float(v) => s.push_str(&d(*v)),
                         Arg::Array(v) => s.push_str(&ds(v)),
-                        Arg::Out(_) => {}
+                        _ => panic!("a GLUT command takes numbers and arrays"),
                     }
                 }
                 s
@@ -274,19 +274,32 @@ fn print_call(call: &Call, client: &mut ClientArrays, out: &mut Vec<String>) {
         Some(Arg::Int(v)) => *v,
         _ => 0,
     };
-    let block = |i: usize| match call.args.get(i) {
-        Some(Arg::Array(v)) => v.clone(),
+    // A block of client memory as floats (vertex arrays) or shorts (indices).
+    let floats = |i: usize| match call.args.get(i) {
+        Some(Arg::Memory(m)) => m
+            .bytes()
+            .chunks_exact(4)
+            .map(|b| f64::from(f32::from_ne_bytes([b[0], b[1], b[2], b[3]])))
+            .collect(),
+        _ => Vec::new(),
+    };
+    let shorts = |i: usize| match call.args.get(i) {
+        Some(Arg::Memory(m)) => m
+            .bytes()
+            .chunks_exact(2)
+            .map(|b| u16::from_ne_bytes([b[0], b[1]]))
+            .collect::<Vec<_>>(),
         _ => Vec::new(),
     };
     match name {
         "glVertexPointer" | "glTexCoordPointer" => {
             let slot = if name == "glVertexPointer" { 0 } else { 2 };
-            client.arrays[slot] = (int(0) as usize, int(2) as usize, block(3));
+            client.arrays[slot] = (int(0) as usize, int(2) as usize, floats(3));
             out.push(format!("{name} {} {} {}", int(0), int(1), int(2)));
             return;
         }
         "glNormalPointer" => {
-            client.arrays[1] = (3, int(1) as usize, block(2));
+            client.arrays[1] = (3, int(1) as usize, floats(2));
             out.push(format!("{name} {} {}", int(0), int(1)));
             return;
         }
@@ -304,8 +317,8 @@ fn print_call(call: &Call, client: &mut ClientArrays, out: &mut Vec<String>) {
         }
         "glDrawElements" => {
             out.push(format!("{name} {} {} {}", int(0), int(1), int(2)));
-            for i in block(3) {
-                out.push(client.vertex(i as usize));
+            for i in shorts(3) {
+                out.push(client.vertex(usize::from(i)));
             }
             return;
         }
@@ -328,18 +341,26 @@ fn print_call(call: &Call, client: &mut ClientArrays, out: &mut Vec<String>) {
                 }
             }
             (Arg::Out(_), _) => {}
+            (Arg::Memory(_) | Arg::Memories(_), _) => panic!("{name}: client memory"),
         }
     }
     out.push(s);
 }
 
-/// Compiles the C recorder against the system libGLU and freeglut; `None` when the
-/// tools or libraries are missing (a failure when `CI=true`).
+/// Compiles the C recorder against the system libGLU and freeglut, once per test
+/// process; `None` when the tools or libraries are missing (a failure when `CI=true`).
 fn build_recorder() -> Option<PathBuf> {
+    static BUILT: std::sync::OnceLock<Option<PathBuf>> = std::sync::OnceLock::new();
+    BUILT.get_or_init(compile_recorder).clone()
+}
+
+fn compile_recorder() -> Option<PathBuf> {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("real_libraries");
     std::fs::create_dir_all(&dir).expect("target tmp dir");
     let src = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/real_libraries/recorder.c");
-    let exe = dir.join("recorder");
+    // A name of this process's own, so that test processes never run a file another
+    // one is writing.
+    let exe = dir.join(format!("recorder-{}", std::process::id()));
     let out = Process::new("cc")
         .args(["-O0", "-std=gnu99", "-rdynamic", "-o"])
         .arg(&exe)

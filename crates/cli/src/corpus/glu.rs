@@ -14,7 +14,7 @@ pub(crate) const LIT_SMOOTH: &str = "GL 1.5 section 2.14.1: lit colours are comp
     colours are byte-identical)";
 
 /// The perspective and light every lit case starts with.
-fn lit_scene(b: &mut Builder, flat: bool) {
+pub(super) fn lit_scene(b: &mut Builder, flat: bool) {
     b.clear(BG);
     if flat {
         b.l("glShadeModel GL_FLAT");
@@ -31,7 +31,7 @@ fn lit_scene(b: &mut Builder, flat: bool) {
 }
 
 /// An unlit view for the line and point styles.
-fn flat_scene(b: &mut Builder) {
+pub(super) fn flat_scene(b: &mut Builder) {
     b.clear(BG);
     b.l("glMatrixMode GL_PROJECTION").l("glLoadIdentity");
     b.l("gluPerspective 40 1 1 10");
