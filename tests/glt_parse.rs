@@ -773,3 +773,52 @@ fn parse_file_errors() {
     assert_eq!((e.kind, e.line, e.col), (K::UnknownFunction, 4, 1));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn glu_quadrics_are_named_by_the_numbers_glunewquadric_returned() {
+    let ok = parse(
+        "gluNewQuadric\ngluNewQuadric()\ngluQuadricDrawStyle(2, GLU_LINE); gluSphere 1 1 8 8\ngluDeleteQuadric 1\ngluNewQuadric\ngluDisk 3 0 1 8 1",
+        "t.glt",
+    )
+    .unwrap();
+    assert_eq!(ok.calls.len(), 7);
+    assert_eq!(
+        ok.calls[2].args[1],
+        Arg::Int(i64::from(minigl::glu::GLU_LINE))
+    );
+    check(
+        "gluSphere 1 1 8 8",
+        K::UnknownName,
+        1,
+        11,
+        "quadric 1 was not created by gluNewQuadric (the stream has called gluNewQuadric no time yet)",
+    );
+    check(
+        "gluNewQuadric\ngluNewQuadric\n  gluCylinder(3, 1, 1, 1, 8, 1)",
+        K::UnknownName,
+        3,
+        15,
+        "gluNewQuadric has returned 1 to 2 so far",
+    );
+    check(
+        "gluNewQuadric\ngluDeleteQuadric 1\ngluQuadricNormals 1 GLU_FLAT",
+        K::UnknownName,
+        3,
+        19,
+        "quadric 1 was deleted on line 2",
+    );
+    check(
+        "gluNewQuadric; gluCylinder 1 1 1 1 8 10001",
+        K::OutOfRange,
+        1,
+        38,
+        "gluCylinder with 10001 stacks is too large for a stream (at most 10000)",
+    );
+    check(
+        "gluQuadricDrawStyle 1 GLU_FIL",
+        K::UnknownEnum,
+        1,
+        23,
+        "unknown enum `GLU_FIL`; expected a GLU_ name or a number; did you mean `GLU_FILL`?",
+    );
+}

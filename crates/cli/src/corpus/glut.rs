@@ -289,11 +289,75 @@ fn platonic() -> GenCase {
     b.finish()
 }
 
+/// A solar system of display lists: the sun, a planet with its moon, a ringed planet.
+fn solar_system() -> GenCase {
+    let mut b = Builder::new(
+        "glut/sample-solar-system",
+        Class::Shaded,
+        "the classic planets sample with display lists: a glutSolidSphere, a gluSphere of a flat-normal quadric and a gluDisk ring compiled into lists (the GLU and GLUT calls compile as the GL calls they issue, freeglut's array draws as the vertices they read), then called under pushed rotations and translations, lit",
+        128,
+        128,
+    )
+    .reason(LIT_SMOOTH);
+    b.clear([0.0, 0.0, 0.05, 1.0]);
+    b.l("glMatrixMode GL_PROJECTION").l("glLoadIdentity");
+    b.l("gluPerspective 50 1 1 30");
+    b.l("glMatrixMode GL_MODELVIEW").l("glLoadIdentity");
+    b.l("gluLookAt 0 6 9 0 0 0 0 1 0");
+    b.l("glEnable GL_DEPTH_TEST");
+    b.l("glEnable GL_LIGHTING").l("glEnable GL_LIGHT0");
+    b.l("glLightfv GL_LIGHT0 GL_POSITION {0 0 0 1}");
+    b.l("glLightModelfv GL_LIGHT_MODEL_AMBIENT {0.3 0.3 0.3 1}");
+    b.l("gluNewQuadric");
+    b.l("gluQuadricNormals 1 GLU_FLAT");
+    b.l("glGenLists 3");
+    b.l("glNewList 1 GL_COMPILE");
+    b.l("glutSolidSphere 1 20 16");
+    b.l("glEndList");
+    b.l("glNewList 2 GL_COMPILE");
+    b.l("gluSphere 1 0.3 12 8");
+    b.l("glEndList");
+    b.l("glNewList 3 GL_COMPILE_AND_EXECUTE");
+    b.l("gluQuadricDrawStyle 1 GLU_FILL");
+    b.l("glRotatef 80 1 0 0");
+    b.l("gluDisk 1 0.5 0.8 24 2");
+    b.l("glEndList");
+    b.l("glLoadIdentity");
+    b.l("gluLookAt 0 6 9 0 0 0 0 1 0");
+    b.l("glClear GL_COLOR_BUFFER_BIT|GL_DEPTH_BUFFER_BIT");
+    // The sun glows: emission only.
+    b.l("glMaterialfv GL_FRONT GL_EMISSION {1 0.8 0.2 1}");
+    b.l("glCallList 1");
+    b.l("glMaterialfv GL_FRONT GL_EMISSION {0 0 0 1}");
+    b.l("glMaterialfv GL_FRONT GL_AMBIENT_AND_DIFFUSE {0.3 0.5 1 1}");
+    b.l("glPushMatrix");
+    b.l("glRotatef 40 0 1 0").l("glTranslatef 3 0 0");
+    b.l("glCallList 2");
+    b.l("glPushMatrix");
+    b.l("glRotatef 120 0 1 0")
+        .l("glTranslatef 0.7 0 0")
+        .l("glScalef 0.3 0.3 0.3");
+    b.l("glMaterialfv GL_FRONT GL_AMBIENT_AND_DIFFUSE {0.7 0.7 0.7 1}");
+    b.l("glCallList 2");
+    b.l("glPopMatrix");
+    b.l("glPopMatrix");
+    b.l("glPushMatrix");
+    b.l("glRotatef -100 0 1 0").l("glTranslatef 4.5 0 0");
+    b.l("glMaterialfv GL_FRONT GL_AMBIENT_AND_DIFFUSE {0.9 0.7 0.4 1}");
+    b.l("glScalef 0.5 0.5 0.5");
+    b.l("glCallList 1");
+    b.l("glCallList 3");
+    b.l("glPopMatrix");
+    b.get_error();
+    b.finish()
+}
+
 pub(crate) fn cases() -> Vec<GenCase> {
     let mut out: Vec<GenCase> = shapes().iter().map(shape_case).collect();
     out.push(lit_sphere());
     out.push(robot_arm());
     out.push(teapots());
     out.push(platonic());
+    out.push(solar_system());
     out
 }
