@@ -6,8 +6,8 @@
 //! The two logs must be identical, call for call and bit for bit, for every shape
 //! and quadric over many parameter sets (edge cases, errors, every quadric setting).
 //!
-//! Needs `cc` and the libGLU and freeglut development files (Debian: `gcc`,
-//! `libglu1-mesa-dev`, `freeglut3-dev`). When they are missing the test is skipped
+//! Needs `cc`, `nm` and the libGLU and freeglut development files (Debian: `gcc`,
+//! `libc6-dev`, `libglu1-mesa-dev`, `libglut-dev`). When they are missing the test is skipped
 //! with a message, unless `CI=true`, where it fails.
 
 mod real_libraries_support;

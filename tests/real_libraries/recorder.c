@@ -4,7 +4,9 @@
  * definitions instead of the driver's (the executable comes first in the dynamic
  * linker's lookup order; it is linked with -rdynamic). Each call is printed on
  * stdout, one line, with every float and double as its bit pattern in hex; each
- * draw from client arrays is followed by the vertices it reads.
+ * draw from client arrays is followed by the vertices it reads. The test links a
+ * stub beside this file for every other GL function the libraries import, which
+ * prints `unexpected NAME`, so no call reaches the driver unseen.
  *
  * The program reads commands on stdin, one per line: a GLU or GLUT function name
  * and its arguments (doubles as 16 hex digits of their bits, integers in decimal),

@@ -355,30 +355,104 @@ fn build_recorder() -> Option<PathBuf> {
 }
 
 fn compile_recorder() -> Option<PathBuf> {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("real_libraries");
-    std::fs::create_dir_all(&dir).expect("target tmp dir");
-    let src = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/real_libraries/recorder.c");
-    // A name of this process's own, so that test processes never run a file another
-    // one is writing.
-    let exe = dir.join(format!("recorder-{}", std::process::id()));
-    let out = Process::new("cc")
-        .args(["-O0", "-std=gnu99", "-rdynamic", "-o"])
-        .arg(&exe)
-        .arg(&src)
-        .args(["-lglut", "-lGLU", "-lGL", "-lm"])
-        .output();
-    let problem = match out {
-        Ok(o) if o.status.success() => return Some(exe),
-        Ok(o) => format!("cc failed: {}", String::from_utf8_lossy(&o.stderr)),
-        Err(e) => format!("cannot run cc: {e}"),
+    let problem = match try_compile() {
+        Ok(exe) => return Some(exe),
+        Err(p) => p,
     };
     let ci = std::env::var("CI").is_ok_and(|v| v == "true");
     assert!(
         !ci,
         "CI=true and the real-library recorder cannot be built: {problem}"
     );
-    eprintln!("skipping: the real-library recorder cannot be built (needs cc, libglu1-mesa-dev, freeglut3-dev): {problem}");
+    eprintln!("skipping: the real-library recorder cannot be built (needs cc, nm, libglu1-mesa-dev, libglut-dev): {problem}");
     None
+}
+
+/// Runs a tool; its standard output, or what went wrong.
+fn tool(cmd: &mut Process) -> Result<String, String> {
+    match cmd.output() {
+        Ok(o) if o.status.success() => Ok(String::from_utf8_lossy(&o.stdout).into_owned()),
+        Ok(o) => Err(format!(
+            "{cmd:?} failed: {}",
+            String::from_utf8_lossy(&o.stderr)
+        )),
+        Err(e) => Err(format!("cannot run {cmd:?}: {e}")),
+    }
+}
+
+/// The recorder, plus a stub for every other GL and GLX function libGLU and freeglut
+/// import: a stub prints `unexpected NAME`, so a call the recorder does not expect
+/// shows in the library's log instead of reaching the driver unseen.
+fn try_compile() -> Result<PathBuf, String> {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("real_libraries");
+    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let src = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/real_libraries/recorder.c");
+    // Names of this process's own, so that test processes never run a file another
+    // one is writing.
+    let id = std::process::id();
+    // Earlier runs' files, once they are surely done with.
+    for entry in std::fs::read_dir(&dir).into_iter().flatten().flatten() {
+        let old = entry
+            .metadata()
+            .and_then(|m| m.modified())
+            .ok()
+            .and_then(|t| t.elapsed().ok())
+            .is_some_and(|age| age.as_secs() > 600);
+        if old {
+            let _ = std::fs::remove_file(entry.path());
+        }
+    }
+    let (obj, stubs, exe) = (
+        dir.join(format!("recorder-{id}.o")),
+        dir.join(format!("stubs-{id}.c")),
+        dir.join(format!("recorder-{id}")),
+    );
+    tool(
+        Process::new("cc")
+            .args(["-O0", "-std=gnu99", "-c", "-o"])
+            .arg(&obj)
+            .arg(&src),
+    )?;
+    let defined: std::collections::HashSet<String> = tool(
+        Process::new("nm")
+            .args(["--defined-only", "--format=just-symbols"])
+            .arg(&obj),
+    )?
+    .lines()
+    .map(str::to_string)
+    .collect();
+    let mut imported = std::collections::BTreeSet::new();
+    for lib in ["libglut.so", "libGLU.so"] {
+        let path = tool(Process::new("cc").arg(format!("-print-file-name={lib}")))?;
+        let syms = tool(
+            Process::new("nm")
+                .args(["-D", "--undefined-only", "--format=just-symbols"])
+                .arg(path.trim()),
+        )?;
+        imported.extend(
+            syms.lines()
+                .map(|l| l.split('@').next().unwrap_or("").to_string())
+                .filter(|n| {
+                    n.starts_with("gl") && n[2..].starts_with(|c: char| c.is_ascii_uppercase())
+                }),
+        );
+    }
+    let mut c = String::from("#include <stdio.h>\nstatic void unexpected(const char *n) { printf(\"unexpected %s\\n\", n); }\n");
+    for name in imported.iter().filter(|n| !defined.contains(*n)) {
+        c.push_str(&format!(
+            "void {name}(void) {{ unexpected(\"{name}\"); }}\n"
+        ));
+    }
+    std::fs::write(&stubs, c).map_err(|e| format!("{}: {e}", stubs.display()))?;
+    tool(
+        Process::new("cc")
+            .args(["-O0", "-std=gnu99", "-rdynamic", "-o"])
+            .arg(&exe)
+            .arg(&obj)
+            .arg(&stubs)
+            .args(["-lglut", "-lGLU", "-lGL", "-lm"]),
+    )?;
+    Ok(exe)
 }
 
 /// Runs `cmds` through the C recorder; one segment of printed lines per command.
