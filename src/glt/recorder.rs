@@ -38,6 +38,8 @@ use crate::Gl;
 pub struct Recorder<G: Gl> {
     inner: G,
     calls: Vec<Call>,
+    /// Calls handed out by [`Recorder::take_calls`].
+    taken: usize,
 }
 
 impl<G: Gl> Recorder<G> {
@@ -46,6 +48,7 @@ impl<G: Gl> Recorder<G> {
         Recorder {
             inner,
             calls: Vec::new(),
+            taken: 0,
         }
     }
 
@@ -73,6 +76,13 @@ impl<G: Gl> Recorder<G> {
         &mut self.inner
     }
 
+    /// Takes the calls recorded so far, leaving none (for writing a long recording as it
+    /// goes); later calls keep their line numbers counted from the start.
+    pub fn take_calls(&mut self) -> Vec<Call> {
+        self.taken += self.calls.len();
+        std::mem::take(&mut self.calls)
+    }
+
     /// Ends recording and gives back the wrapped `Gl`.
     pub fn into_inner(self) -> G {
         self.inner
@@ -92,7 +102,7 @@ impl<G: Gl> Recorder<G> {
 
     fn record(&mut self, name: &str, args: Vec<Arg>) {
         if let Some(mut call) = make_call(name, args) {
-            call.line = self.calls.len() + 2;
+            call.line = self.taken + self.calls.len() + 2;
             self.calls.push(call);
         }
     }
