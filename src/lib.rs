@@ -65,10 +65,12 @@ pub mod framebuffer;
 pub mod gl;
 pub mod glt;
 pub mod glu;
+pub mod glut;
 pub mod lecture;
 pub mod math;
 pub mod pipeline;
 pub mod profile;
+pub mod utility;
 
 pub use api::{
     ArrayType, Context, ContextError, Gl, GlArrays, GlError, IndexType, MemoryError, Primitive,

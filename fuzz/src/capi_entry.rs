@@ -201,11 +201,11 @@ pub fn capi(data: &[u8]) {
             }
             8 => null_call(b.small(10)),
             9 => {
-                minigl::Gl::finish(&mut ThroughC);
+                minigl::Gl::finish(&mut ThroughC::default());
             }
             _ => {
                 if let Some(call) = random_call(&mut b) {
-                    glt::replay_call(&call, &mut ThroughC);
+                    glt::replay_call(&call, &mut ThroughC::default());
                 }
             }
         }

@@ -135,6 +135,8 @@ pub struct Context {
     /// Rendering profile and rasterizer threads (`crate::profile`).
     pub(crate) profile: crate::profile::Profile,
     pub(crate) threads: usize,
+    /// GLU's and GLUT's state for the `glu_*`/`glut_*` calls.
+    pub(crate) utility: crate::utility::UtilityState,
     /// False for a window without a depth buffer: the depth test then always passes and
     /// nothing is written (GL 1.5 section 4.1.5), as for an OSMesa or GLUT window made
     /// without depth bits.
@@ -166,6 +168,7 @@ impl Context {
             lists: DisplayLists::default(),
             memory_error: None,
             vertex_setup: None,
+            utility: crate::utility::UtilityState::default(),
             unmodelled: None,
             unmodelled_caps: Vec::new(),
             profile: crate::profile::Profile::Exact,

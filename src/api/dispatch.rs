@@ -88,6 +88,7 @@ const NO_FLUSH_PREFIXES: &[&str] = &[
     "glNormal3",
     "glColor3",
     "glColor4",
+    "glTexCoord2",
     "glMaterial",
     "glGet",
     "glIs",
@@ -152,6 +153,10 @@ macro_rules! define_dispatch {
                     <Context as Exec>::$method(self $(, $p)*)
                 }
             )*
+
+            fn utility_state(&mut self) -> &mut $crate::utility::UtilityState {
+                &mut self.utility
+            }
         }
     };
 }

@@ -136,6 +136,9 @@ pub struct State {
     pub color: [f32; 4],
     /// `GL_CURRENT_NORMAL`.
     pub normal: [f32; 3],
+    /// `GL_CURRENT_TEXTURE_COORDS` (GL 1.5 section 2.7): kept as state only, since
+    /// texturing is outside the modelled subset.
+    pub tex_coord: [f32; 4],
     /// Current edge flag (`glEdgeFlag`, GL 1.5 section 2.6.2).
     pub edge_flag: bool,
     /// Lights, materials, light model.
@@ -203,6 +206,7 @@ impl State {
             depth_range: [0.0, 1.0],
             color: [1.0; 4],
             normal: [0.0, 0.0, 1.0],
+            tex_coord: [0.0, 0.0, 0.0, 1.0],
             edge_flag: true,
             lighting: LightingState {
                 enabled: false,

@@ -9,6 +9,7 @@ mod parse;
 pub(crate) mod recorder;
 mod replay;
 mod signature;
+mod utility;
 mod write;
 
 pub use call::{Arg, Call, QueryValue, Stream};
@@ -22,4 +23,5 @@ pub use signature::{
     get_count, pname_count, signature, Count, Elem, Layout, Param, Ret, Signature, SIGNATURES,
     UNMODELLED,
 };
+pub use utility::MAX_STREAM_LOOPS;
 pub use write::{write, write_call};

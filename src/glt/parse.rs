@@ -33,6 +33,7 @@ pub fn parse(text: &str, file: &str) -> Result<Stream, ParseError> {
         calls: Vec::new(),
     };
     let mut size_line: Option<usize> = None;
+    let mut names = super::utility::StreamNames::default();
     let code = strip_comments(text, file)?;
     for (i, line) in code.lines().enumerate() {
         let lp = LineParser {
@@ -60,7 +61,12 @@ pub fn parse(text: &str, file: &str) -> Result<Stream, ParseError> {
                 .iter()
                 .position(|t| t.tok == Tok::Semi)
                 .map_or(rest.len(), |i| i + 1);
-            stream.calls.push(lp.call(&rest[..end])?);
+            let call_toks = &rest[..end];
+            let call = lp.call(call_toks)?;
+            if let Err((arg, kind, message)) = names.check(&call) {
+                return Err(lp.err(kind, lp.arg_col(call_toks, arg), message));
+            }
+            stream.calls.push(call);
             rest = &rest[end..];
         }
     }
@@ -782,6 +788,17 @@ impl<'a> LineParser<'a> {
         Ok((rest, self.end_col()))
     }
 
+    /// The column of written argument `index` of a call that parsed.
+    fn arg_col(&self, toks: &[Token<'a>], index: usize) -> usize {
+        let groups = self
+            .delimit(&toks[1..])
+            .and_then(|(args, _)| self.groups(args));
+        match groups {
+            Ok(g) => g.get(index).map_or(toks[0].col, Group::col),
+            Err(_) => toks[0].col,
+        }
+    }
+
     fn unexpected_after(&self, t: &Token<'a>) -> ParseError {
         self.err(
             K::Syntax,
@@ -1224,7 +1241,22 @@ impl<'a> LineParser<'a> {
         let first = w.chars().next().unwrap_or(' ');
         let is_word = (first.is_alphabetic() || first == '_') && !matches!(w, "nan" | "inf");
         let n = if is_word {
-            if w.starts_with("GL_") {
+            if w.starts_with("GLU_") {
+                match crate::glu::glu_enum_value(w) {
+                    Some(v) => Num::Int(i128::from(v)),
+                    None => {
+                        let near = suggest(w, crate::glu::GLU_ENUM_NAMES.iter().map(|(n, _)| *n));
+                        return Err(self.err(
+                            K::UnknownEnum,
+                            col,
+                            format!(
+                                "unknown enum `{w}`; expected a GLU_ name or a number{}",
+                                hint(near)
+                            ),
+                        ));
+                    }
+                }
+            } else if w.starts_with("GL_") {
                 match gl::enum_value(w) {
                     Some(v) => Num::Int(i128::from(v)),
                     None => {

@@ -103,7 +103,7 @@ pub enum Param {
     Byte,
     /// `GLubyte`.
     UByte,
-    /// `GLuint`.
+    /// `GLuint` (a display list's or a GLU quadric's number).
     UInt,
     /// `const GLvoid *` client memory, written inline as a block of values.
     Memory(Layout),
@@ -122,10 +122,12 @@ pub enum Ret {
     Void,
     /// `GLenum` (glGetError).
     Enum,
-    /// `GLboolean` (glIsEnabled).
+    /// `GLboolean` (glIsEnabled), or GLU's `GLint` `GL_TRUE`/`GL_FALSE` (gluProject).
     Bool,
-    /// `GLuint` (glGenLists).
+    /// `GLuint`: a name (glGenLists, gluNewQuadric), printed as a number.
     UInt,
+    /// `const GLubyte *`: a C string or `NULL` (gluErrorString).
+    Text,
 }
 
 /// A modelled function.
@@ -140,9 +142,17 @@ pub struct Signature {
 }
 
 impl Signature {
-    /// True for GLU helpers (matrix builders), which Mesa's GL library does not export.
+    /// True for GLU functions, which Mesa's GL library does not export.
     pub fn is_glu(&self) -> bool {
         self.name.starts_with("glu")
+    }
+    /// True for GLU and GLUT functions: replayed as the GL calls they issue.
+    pub fn is_utility(&self) -> bool {
+        self.is_glu() || self.name.starts_with("glut")
+    }
+    /// True when the first argument names a quadric `gluNewQuadric` returned.
+    pub fn takes_quadric(&self) -> bool {
+        self.is_glu() && (self.name.starts_with("gluQuadric") || QUADRIC_CALLS.contains(&self.name))
     }
     /// True when the call prints a line on replay (a return value or an output array).
     pub fn is_query(&self) -> bool {
@@ -218,6 +228,8 @@ sigs! {
     "glColor4dv": [arr(E::F64, 4)];
     "glColor3ubv": [arr(E::U8, 3)];
     "glColor4ubv": [arr(E::U8, 4)];
+    // 2.7 Vertex specification: texture coordinates, kept as current state.
+    "glTexCoord2f": [Float, Float];
     // 2.6.2 Edge flag; 2.8 Vertex arrays.
     "glEdgeFlag": [Bool];
     "glEdgeFlagv": [arr(E::Bool, 1)];
@@ -315,11 +327,65 @@ sigs! {
     "glGetLightfv": [Enum, Enum, Out(E::F32, Count::ByPname(1))];
     "glGetMaterialfv": [Enum, Enum, Out(E::F32, Count::ByPname(1))];
     "glGetClipPlane": [Enum, Out(E::F64, Count::Fixed(4))];
-    // GLU matrix helpers.
+    // GLU 1.3: matrix helpers (section 4), projection, strings, quadrics (section 6).
     "gluPerspective": [Double, Double, Double, Double];
     "gluLookAt": [Double, Double, Double, Double, Double, Double, Double, Double, Double];
     "gluOrtho2D": [Double, Double, Double, Double];
+    "gluPickMatrix": [Double, Double, Double, Double, arr(E::I32, 4)];
+    "gluProject": [Double, Double, Double, arr(E::F64, 16), arr(E::F64, 16), arr(E::I32, 4), Out(E::F64, Count::Fixed(3))] -> Bool;
+    "gluUnProject": [Double, Double, Double, arr(E::F64, 16), arr(E::F64, 16), arr(E::I32, 4), Out(E::F64, Count::Fixed(3))] -> Bool;
+    "gluUnProject4": [Double, Double, Double, Double, arr(E::F64, 16), arr(E::F64, 16), arr(E::I32, 4), Double, Double, Out(E::F64, Count::Fixed(4))] -> Bool;
+    "gluErrorString": [Enum] -> Text;
+    "gluGetString": [Enum] -> Text;
+    "gluNewQuadric": [] -> UInt;
+    "gluQuadricNormals": [UInt, Enum];
+    "gluQuadricOrientation": [UInt, Enum];
+    "gluQuadricDrawStyle": [UInt, Enum];
+    "gluQuadricTexture": [UInt, Bool];
+    "gluSphere": [UInt, Double, Int, Int];
+    "gluCylinder": [UInt, Double, Double, Double, Int, Int];
+    "gluDisk": [UInt, Double, Double, Int, Int];
+    "gluPartialDisk": [UInt, Double, Double, Int, Int, Double, Double];
+    "gluDeleteQuadric": [UInt];
+    // GLUT: freeglut 3.4's shapes.
+    "glutSolidSphere": [Double, Int, Int];
+    "glutWireSphere": [Double, Int, Int];
+    "glutSolidCone": [Double, Double, Int, Int];
+    "glutWireCone": [Double, Double, Int, Int];
+    "glutSolidCylinder": [Double, Double, Int, Int];
+    "glutWireCylinder": [Double, Double, Int, Int];
+    "glutSolidTorus": [Double, Double, Int, Int];
+    "glutWireTorus": [Double, Double, Int, Int];
+    "glutSolidCube": [Double];
+    "glutWireCube": [Double];
+    "glutSolidTeapot": [Double];
+    "glutWireTeapot": [Double];
+    "glutSolidTeacup": [Double];
+    "glutWireTeacup": [Double];
+    "glutSolidTeaspoon": [Double];
+    "glutWireTeaspoon": [Double];
+    "glutSolidTetrahedron": [];
+    "glutWireTetrahedron": [];
+    "glutSolidOctahedron": [];
+    "glutWireOctahedron": [];
+    "glutSolidDodecahedron": [];
+    "glutWireDodecahedron": [];
+    "glutSolidIcosahedron": [];
+    "glutWireIcosahedron": [];
+    "glutSolidRhombicDodecahedron": [];
+    "glutWireRhombicDodecahedron": [];
+    "glutSolidSierpinskiSponge": [Int, arr(E::F64, 3), Double];
+    "glutWireSierpinskiSponge": [Int, arr(E::F64, 3), Double];
 }
+
+/// The GLU calls besides `gluQuadric*` whose first argument is a quadric.
+const QUADRIC_CALLS: &[&str] = &[
+    "gluSphere",
+    "gluCylinder",
+    "gluDisk",
+    "gluPartialDisk",
+    "gluDeleteQuadric",
+];
 
 /// The signature of a modelled function.
 pub fn signature(name: &str) -> Option<&'static Signature> {
@@ -388,7 +454,6 @@ pub const UNMODELLED: &[&str] = &[
     "glStencilMask",
     "glStencilOp",
     "glTexCoord1f",
-    "glTexCoord2f",
     "glTexCoord3f",
     "glTexCoord4f",
     "glTexCoord2fv",
@@ -424,15 +489,19 @@ pub const UNMODELLED: &[&str] = &[
     "glGetLightiv",
     "glGetMaterialiv",
     "glIsTexture",
+    "gluBuild1DMipmaps",
     "gluBuild2DMipmaps",
-    "gluNewQuadric",
-    "gluSphere",
-    "gluCylinder",
-    "gluDisk",
-    "gluProject",
-    "gluUnProject",
-    "gluPickMatrix",
-    "gluErrorString",
+    "gluScaleImage",
+    "gluCheckExtension",
+    "gluQuadricCallback",
+    "gluNewTess",
+    "gluDeleteTess",
+    "gluTessBeginPolygon",
+    "gluTessVertex",
+    "gluTessCallback",
+    "gluNewNurbsRenderer",
+    "gluNurbsSurface",
+    "gluNurbsCurve",
 ];
 
 /// Number of values the array parameter of `func` carries for `pname`, or `None`
@@ -508,7 +577,8 @@ pub fn get_count(pname: u32) -> Option<usize> {
         | GL_SCISSOR_BOX
         | GL_COLOR_CLEAR_VALUE
         | GL_COLOR_WRITEMASK
-        | GL_LIGHT_MODEL_AMBIENT => 4,
+        | GL_LIGHT_MODEL_AMBIENT
+        | GL_CURRENT_TEXTURE_COORDS => 4,
         GL_CURRENT_NORMAL => 3,
         GL_DEPTH_RANGE | GL_POLYGON_MODE | GL_MAX_VIEWPORT_DIMS | GL_POINT_SIZE_RANGE
         | GL_LINE_WIDTH_RANGE => 2,

@@ -13,6 +13,8 @@ use minigl::Gl;
 pub struct LogGl {
     /// One entry per call, in order.
     pub log: Vec<String>,
+    /// Unused: GLU and GLUT calls are logged, not run.
+    pub utility: minigl::utility::UtilityState,
 }
 
 /// Fills an output array with values that depend on position and call count.
@@ -54,6 +56,16 @@ impl Answer for u32 {
         [0, 0x0500, 0x0501, 0x0502][n % 4]
     }
 }
+impl Answer for i32 {
+    fn answer(n: usize) -> Self {
+        (n % 2) as i32
+    }
+}
+impl Answer for Option<&'static str> {
+    fn answer(n: usize) -> Self {
+        [None, Some("an answer")][n % 2]
+    }
+}
 
 macro_rules! log_arg {
     (val, $p:ident, $n:expr) => {
@@ -79,18 +91,37 @@ macro_rules! log_arg {
     };
 }
 
+macro_rules! log_methods {
+    ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)?;)*) => {
+        $(
+            fn $method(&mut self $(, $p: minigl::gl_param_type!($kind $t))*) $(-> $ret)? {
+                let n = self.log.len();
+                let parts: Vec<String> = vec![$(log_arg!($kind, $p, n)),*];
+                self.log.push(format!("{}({})", $cname, parts.join(", ")));
+                $(<$ret as Answer>::answer(n))?
+            }
+        )*
+    };
+}
+
+/// GLU and GLUT calls are logged as themselves, not as the GL calls they issue.
+macro_rules! log_utility_methods {
+    ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)? => $imp:path;)*) => {
+        log_methods! { $($method $cname ($($p : $kind $t),*) $(-> $ret)?;)* }
+    };
+}
+
 macro_rules! log_gl {
     ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)?;)*) => {
         #[allow(clippy::too_many_arguments, unused_variables)]
         impl Gl for LogGl {
-            $(
-                fn $method(&mut self $(, $p: minigl::gl_param_type!($kind $t))*) $(-> $ret)? {
-                    let n = self.log.len();
-                    let parts: Vec<String> = vec![$(log_arg!($kind, $p, n)),*];
-                    self.log.push(format!("{}({})", $cname, parts.join(", ")));
-                    $(<$ret as Answer>::answer(n))?
-                }
-            )*
+            log_methods! { $($method $cname ($($p : $kind $t),*) $(-> $ret)?;)* }
+
+            fn utility_state(&mut self) -> &mut minigl::utility::UtilityState {
+                &mut self.utility
+            }
+
+            minigl::for_each_utility_function!(log_utility_methods);
         }
     };
 }
@@ -249,6 +280,13 @@ pub fn random_call(r: &mut Lcg, sig: &'static Signature, line: usize, exact: boo
                 };
                 Arg::Out(n)
             }
+            // Quadric 1 (gluNewQuadric comes first among the GLU calls, gluDeleteQuadric
+            // last), and small counts, which a stream must keep.
+            Param::UInt if sig.takes_quadric() => Arg::Int(1),
+            // GLUT refuses negative counts and sponges of more than 9 levels.
+            Param::Int if sig.name.contains("SierpinskiSponge") => Arg::Int(r.range(-1, 6)),
+            Param::Int if sig.name.starts_with("glut") => Arg::Int(r.range(0, 40)),
+            Param::Int if sig.is_utility() => Arg::Int(r.range(-3, 40)),
             _ if sig.name == "glReadPixels" && i >= 2 => Arg::Int(match i {
                 2 | 3 => r.range(-2, 20),
                 4 => [GL_RGBA, GL_RGB][r.below(2) as usize] as i64,

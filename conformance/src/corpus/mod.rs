@@ -12,6 +12,8 @@ use std::path::{Path, PathBuf};
 
 mod arrays;
 mod extreme;
+mod glu;
+mod glut;
 mod lecture;
 mod lighting;
 mod lists;
@@ -299,6 +301,8 @@ pub fn generate(seed: u64) -> Vec<GenCase> {
     all.extend(state::cases());
     all.extend(extreme::cases());
     all.extend(lecture::cases());
+    all.extend(glu::cases());
+    all.extend(glut::cases());
     all.extend(arrays::cases());
     all.extend(lists::cases());
     all.extend(long::cases());

@@ -8,8 +8,11 @@ use minigl::Gl;
 
 /// Calls the C entry points; the current context is whatever `OSMesaMakeCurrent` (or a
 /// GLUT window) made current on this thread.
-#[derive(Clone, Copy, Debug, Default)]
-pub struct ThroughC;
+/// GLU and GLUT calls on it run minigl's own GLU and GLUT over those entry points.
+#[derive(Clone, Debug, Default)]
+pub struct ThroughC {
+    utility: minigl::utility::UtilityState,
+}
 
 /// Most values a pname-sized input array of a modelled function holds (a light's
 /// position or colour); shorter slices are padded to it with zeros so that the C entry
@@ -63,6 +66,10 @@ macro_rules! define_through_c {
                     unsafe { c::$method($(c_arg!($kind $t, $p)),*) }
                 }
             )*
+
+            fn utility_state(&mut self) -> &mut minigl::utility::UtilityState {
+                &mut self.utility
+            }
         }
     };
 }

@@ -59,8 +59,9 @@ fn render(path: &Path) -> Rendered {
         h as i32,
     );
     assert_eq!(made, 1);
-    let lines = minigl::glt::replay(&stream, &mut ThroughC);
-    minigl::Gl::finish(&mut ThroughC);
+    let mut gl = ThroughC::default();
+    let lines = minigl::glt::replay(&stream, &mut gl);
+    minigl::Gl::finish(&mut gl);
     OSMesaMakeCurrent(std::ptr::null_mut(), std::ptr::null_mut(), 0, 0, 0);
     OSMesaDestroyContext(ctx);
     Some((buf, lines))
@@ -91,7 +92,7 @@ fn cycle(i: usize) {
         ),
         1
     );
-    let gl = &mut ThroughC;
+    let gl = &mut ThroughC::default();
     use minigl::Gl;
     gl.clear(minigl::gl::GL_COLOR_BUFFER_BIT);
     gl.begin(minigl::gl::GL_TRIANGLES);
