@@ -20,6 +20,8 @@ fn row(workload: &'static str, renderer: &'static str, profile: &str, ms: f64) -
         }),
         vs_reference: None,
         ratio: Some(ms / 10.0),
+        ratio_spread: None,
+        instructions: None,
         memory: None,
     }
 }

@@ -10,16 +10,20 @@
 //! - W5: the lecture pyramid in `phong` mode (per-pixel lighting, a minigl extension:
 //!   minigl only), 256².
 //! - W3u: W3's geometry unlit and without depth test ("model only what a scene requires").
+//! - W6: a classic program's frame: a display list of GLUT shapes (freeglut's vertex
+//!   arrays: torus, sphere, teapot) called on a 3x3 grid under three lights, 512².
 //!
 //! Each time is the median of several frames after one warm-up frame. Renderers:
 //! minigl in each profile (threads 1, and 2 for `exact`), llvmpipe with
 //! `LP_NUM_THREADS=0` (on the calling thread) and with its default threads (EGL), and
 //! softpipe (OSMesa). Mesa is optional: without it only minigl rows are printed.
 
+mod instructions;
 mod memory;
 mod report;
 mod workloads;
 
+pub use instructions::{instructions_per_frame, instructions_probe, parse_probe_arg};
 pub use memory::{
     long_primitive_line, long_primitive_probe, memory_probe, Memory, LONG_PRIMITIVE,
     LONG_PRIMITIVE_VERTICES,
@@ -66,6 +70,14 @@ pub struct BenchArgs {
     /// `memory PEAK_BYTES FRAMEBUFFER_BYTES` (the bench runs it as a child process).
     #[arg(long, value_name = "WORKLOAD", hide = true)]
     pub memory_probe: Option<String>,
+    /// Also count minigl's instructions per frame with callgrind (valgrind on PATH), one
+    /// thread, exact and fast profiles: the figure that does not move with the machine's
+    /// load (slow: a minute or more per workload).
+    #[arg(long)]
+    pub instructions: bool,
+    /// Internal: draw frames of one workload for callgrind (`W3:exact:3`).
+    #[arg(long, value_name = "WORKLOAD:PROFILE:FRAMES", hide = true)]
+    pub instructions_probe: Option<String>,
 }
 
 /// A minigl profile on the command line.
@@ -113,6 +125,62 @@ pub fn time_frames(frames: usize, mut frame: impl FnMut()) -> f64 {
         .collect();
     t.sort_by(f64::total_cmp);
     t[t.len() / 2]
+}
+
+/// Frames timed in pairs, interleaved (`a`, then `b`, `frames` times, after one warm-up
+/// frame of each), so that a slow spell of the machine falls on both renderers: the
+/// medians of each, and the median and quartiles of the per-pair ratios `a / b`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Paired {
+    /// Median milliseconds per frame of `a`.
+    pub a_ms: f64,
+    /// Median milliseconds per frame of `b`.
+    pub b_ms: f64,
+    /// Median of the ratios.
+    pub ratio: f64,
+    /// First and third quartiles of the ratios.
+    pub spread: (f64, f64),
+}
+
+/// Times `a` and `b` in pairs; `b_times` collects every timed frame of `b`.
+pub fn time_paired(
+    frames: usize,
+    mut a: impl FnMut(),
+    mut b: impl FnMut(),
+    b_times: &mut Vec<f64>,
+) -> Paired {
+    let time = |f: &mut dyn FnMut()| {
+        let start = Instant::now();
+        f();
+        start.elapsed().as_secs_f64() * 1e3
+    };
+    a();
+    b();
+    let (mut ta, mut tb, mut ratios) = (Vec::new(), Vec::new(), Vec::new());
+    for _ in 0..frames.max(1) {
+        let x = time(&mut a);
+        let y = time(&mut b);
+        ta.push(x);
+        tb.push(y);
+        ratios.push(x / y);
+    }
+    b_times.extend(&tb);
+    Paired {
+        a_ms: quantile(&mut ta, 0.5),
+        b_ms: quantile(&mut tb, 0.5),
+        ratio: quantile(&mut ratios, 0.5),
+        spread: (quantile(&mut ratios, 0.25), quantile(&mut ratios, 0.75)),
+    }
+}
+
+/// The `q` quantile of `v` (nearest rank on the sorted values; NaN when empty).
+pub fn quantile(v: &mut [f64], q: f64) -> f64 {
+    if v.is_empty() {
+        return f64::NAN;
+    }
+    v.sort_by(f64::total_cmp);
+    let i = ((v.len() - 1) as f64 * q).round() as usize;
+    v[i.min(v.len() - 1)]
 }
 
 /// Differences between two RGBA8 images of the same size.
@@ -163,10 +231,16 @@ pub struct Row {
     pub vs_llvmpipe: Option<Diff>,
     /// Against minigl's reference profile.
     pub vs_reference: Option<Diff>,
-    /// Time relative to llvmpipe `LP_NUM_THREADS=0`.
+    /// Time relative to llvmpipe `LP_NUM_THREADS=0`: for minigl rows the median of the
+    /// ratios of frames timed in pairs (a minigl frame, then an llvmpipe frame, …), for
+    /// the other Mesa rows the ratio of the medians.
     pub ratio: Option<f64>,
+    /// The paired ratios' first and third quartiles (minigl rows timed in pairs).
+    pub ratio_spread: Option<(f64, f64)>,
     /// minigl's own memory for the workload, where measured (see [`memory_probe`]).
     pub memory: Option<Memory>,
+    /// Instructions per frame, where counted (`--instructions`).
+    pub instructions: Option<f64>,
 }
 
 /// `threads` as the table shows it: the count, or `def` for a driver's default.
@@ -303,17 +377,34 @@ pub fn measure(
         let (unit, units) = w.units();
         let rate = |ms: f64| (unit, units / (ms * 1e3));
         let (_, reference) = minigl_frame(w, &data, Profile::Reference, 1, 0);
-        let mut llvm: Option<(f64, Vec<u8>)> = None;
+        let mut llvm_img: Option<Vec<u8>> = None;
         let mut mesa_rows = Vec::new();
+        let mut paired_with: Option<MesaContext> = None;
         if w.on_mesa() && !args.no_mesa {
             let size = w.size();
-            for (name, backend, driver, threads) in mesa_settings(args) {
+            // llvmpipe's default threads and softpipe first, each on its own; then the
+            // LP_NUM_THREADS=0 context stays alive and is timed in pairs with minigl.
+            let mut settings = mesa_settings(args);
+            settings.rotate_left(1);
+            for (name, backend, driver, threads) in settings {
+                let paired = threads == Some(0);
                 tell(match threads {
                     Some(t) => format!("{} {name} LP_NUM_THREADS={t}", w.name()),
                     None => format!("{} {name} (driver default threads)", w.name()),
                 });
                 let mut opts = MesaOptions::new(backend, driver, size, size);
                 opts.lp_num_threads = threads;
+                if paired {
+                    match MesaContext::new(opts) {
+                        Ok(mut ctx) => {
+                            draw(w, &data, &mut ctx);
+                            llvm_img = Some(ctx.read_color());
+                            paired_with = Some(ctx);
+                        }
+                        Err(e) => note(format!("{}: {name} unavailable: {e}", w.name())),
+                    }
+                    continue;
+                }
                 let frames = if driver == Driver::Softpipe {
                     frames.min(3)
                 } else {
@@ -321,13 +412,10 @@ pub fn measure(
                 };
                 match mesa_frame(w, &data, opts, frames) {
                     Ok((ms, img)) => {
-                        let t = match (driver, threads) {
-                            (Driver::Softpipe, _) => None,
-                            (_, n) => n.map(|n| n as usize),
+                        let t = match driver {
+                            Driver::Softpipe => None,
+                            _ => threads.map(|n| n as usize),
                         };
-                        if threads == Some(0) {
-                            llvm = Some((ms, img.clone()));
-                        }
                         mesa_rows.push((name, t, ms, img));
                     }
                     Err(e) => note(format!("{}: {name} unavailable: {e}", w.name())),
@@ -341,27 +429,74 @@ pub fn measure(
             threads,
             ms_per_frame: ms,
             rate: rate(ms),
-            vs_llvmpipe: llvm.as_ref().and_then(|(_, l)| diff(img, l)),
+            vs_llvmpipe: llvm_img.as_ref().and_then(|l| diff(img, l)),
             vs_reference: diff(img, &reference),
-            ratio: llvm.as_ref().map(|(l, _)| ms / l),
+            ratio: None,
+            ratio_spread: None,
             memory: None,
+            instructions: None,
         };
+        let mut llvm_times = Vec::new();
+        let mut minigl_rows = Vec::new();
         for &p in &profiles {
             for &t in thread_counts(p) {
                 tell(format!("{} minigl {} ×{t}", w.name(), p.name()));
-                let (ms, img) = minigl_frame(w, &data, p, t, frames);
-                let mut r = row("minigl", p.name().to_string(), Some(t), ms, &img);
+                let Ok(mut ctx) = Context::with_profile(w.size(), w.size(), p) else {
+                    note(format!("{}: no minigl context", w.name()));
+                    continue;
+                };
+                ctx.set_threads(t);
+                let mut r = match paired_with.as_mut() {
+                    Some(l) => {
+                        let pr = time_paired(
+                            frames,
+                            || draw(w, &data, &mut ctx),
+                            || draw(w, &data, l),
+                            &mut llvm_times,
+                        );
+                        let mut r = row("minigl", p.name().to_string(), Some(t), pr.a_ms, &[]);
+                        r.ratio = Some(pr.ratio);
+                        r.ratio_spread = Some(pr.spread);
+                        r
+                    }
+                    None => {
+                        let ms = time_frames(frames, || draw(w, &data, &mut ctx));
+                        row("minigl", p.name().to_string(), Some(t), ms, &[])
+                    }
+                };
+                let img = ctx.color_buffer().to_vec();
+                r.vs_llvmpipe = llvm_img.as_ref().and_then(|l| diff(&img, l));
+                r.vs_reference = diff(&img, &reference);
                 if w == Workload::W3 && p == Profile::Exact && t == 1 {
                     match memory_in_child(w) {
                         Ok(m) => r.memory = Some(m),
                         Err(e) => note(format!("{}: {e}", w.name())),
                     }
                 }
-                rows.push(r);
+                if args.instructions && t == 1 && p != Profile::Reference {
+                    match instructions_per_frame(w, p) {
+                        Ok(n) => r.instructions = Some(n),
+                        Err(e) => note(format!("{}: {e}", w.name())),
+                    }
+                }
+                minigl_rows.push(r);
             }
         }
+        // llvmpipe LP_NUM_THREADS=0: every frame it drew in the pairs (or, with no minigl
+        // row, frames of its own).
+        let llvm_ms = match paired_with.as_mut() {
+            Some(l) if llvm_times.is_empty() => Some(time_frames(frames, || draw(w, &data, l))),
+            Some(_) => Some(quantile(&mut llvm_times, 0.5)),
+            None => None,
+        };
+        rows.extend(minigl_rows);
+        if let (Some(ms), Some(img)) = (llvm_ms, &llvm_img) {
+            mesa_rows.insert(0, ("llvmpipe", Some(0), ms, img.clone()));
+        }
         for (name, t, ms, img) in &mesa_rows {
-            rows.push(row(name, "-".to_string(), *t, *ms, img));
+            let mut r = row(name, "-".to_string(), *t, *ms, img);
+            r.ratio = llvm_ms.map(|l| ms / l);
+            rows.push(r);
         }
     }
     Ok(rows)
@@ -378,7 +513,8 @@ fn json_num(v: Option<f64>) -> String {
 /// (`null` for Mesa), `threads` (`null` for a driver's default), `ms_per_frame`,
 /// `max_diff`, `mean_diff` and `over2` against llvmpipe (`LP_NUM_THREADS=0`; `null`
 /// without it), the same against minigl's reference profile, the rate, the ratio to
-/// llvmpipe, and for the row whose memory was measured `memory_bytes` and
+/// llvmpipe with, for minigl rows, the paired ratios' quartiles `ratio_q1`/`ratio_q3`
+/// (`null` otherwise), `instructions_per_frame` where counted, and for the row whose memory was measured `memory_bytes` and
 /// `framebuffer_bytes`.
 pub fn to_json(rows: &[Row]) -> String {
     let int = |v: Option<String>| v.unwrap_or_else(|| "null".to_string());
@@ -393,7 +529,7 @@ pub fn to_json(rows: &[Row]) -> String {
                 "{{\"workload\":\"{}\",\"renderer\":\"{}\",\"profile\":{profile},\"threads\":{},\
                  \"ms_per_frame\":{},\"max_diff\":{},\"mean_diff\":{},\"over2\":{},\
                  \"max_diff_reference\":{},\"mean_diff_reference\":{},\"rate\":{},\
-                 \"rate_unit\":\"{}\",\"ratio_vs_llvmpipe\":{}",
+                 \"rate_unit\":\"{}\",\"ratio_vs_llvmpipe\":{},\"ratio_q1\":{},\"ratio_q3\":{}",
                 r.workload,
                 r.renderer,
                 int(r.threads.map(|t| t.to_string())),
@@ -406,12 +542,17 @@ pub fn to_json(rows: &[Row]) -> String {
                 json_num(Some(r.rate.1)),
                 r.rate.0,
                 json_num(r.ratio),
+                json_num(r.ratio_spread.map(|q| q.0)),
+                json_num(r.ratio_spread.map(|q| q.1)),
             );
             if let Some(m) = r.memory {
                 o.push_str(&format!(
                     ",\"memory_bytes\":{},\"framebuffer_bytes\":{}",
                     m.peak_bytes, m.framebuffer_bytes
                 ));
+            }
+            if let Some(n) = r.instructions {
+                o.push_str(&format!(",\"instructions_per_frame\":{n:.0}"));
             }
             o.push('}');
             o
@@ -437,6 +578,20 @@ pub fn memory_lines(rows: &[Row]) -> String {
         .collect()
 }
 
+/// The counted instructions as lines under the table.
+pub fn instruction_lines(rows: &[Row]) -> String {
+    rows.iter()
+        .filter_map(|r| {
+            let n = r.instructions?;
+            Some(format!(
+                "{} instructions: {:.1} M per frame (callgrind)\n",
+                row_label(r),
+                n / 1e6
+            ))
+        })
+        .collect()
+}
+
 /// The rows as a table.
 pub fn to_table(rows: &[Row]) -> String {
     let fmt_diff = |d: Option<Diff>| {
@@ -445,7 +600,7 @@ pub fn to_table(rows: &[Row]) -> String {
         })
     };
     let mut s = format!(
-        "{:<5} {:<9} {:<9} {:>3} {:>10} {:>13} {:>8} {:>18} {:>18}\n",
+        "{:<5} {:<9} {:<9} {:>3} {:>10} {:>13} {:>19} {:>18} {:>18}\n",
         "work",
         "renderer",
         "profile",
@@ -456,11 +611,11 @@ pub fn to_table(rows: &[Row]) -> String {
         "vs llvmpipe",
         "vs reference"
     );
-    s.push_str(&format!("{:>80}\n", "(max/mean/px>2)"));
+    s.push_str(&format!("{:>91}\n", "(max/mean/px>2)"));
 
     for r in rows {
         s.push_str(&format!(
-            "{:<5} {:<9} {:<9} {:>3} {:>10.2} {:>6.1} {:<6} {:>8} {:>18} {:>18}\n",
+            "{:<5} {:<9} {:<9} {:>3} {:>10.2} {:>6.1} {:<6} {:>19} {:>18} {:>18}\n",
             r.workload,
             r.renderer,
             r.profile,
@@ -468,7 +623,7 @@ pub fn to_table(rows: &[Row]) -> String {
             r.ms_per_frame,
             r.rate.1,
             r.rate.0,
-            r.ratio.map_or("-".to_string(), |x| format!("{x:.3}")),
+            ratio_text(r),
             fmt_diff(r.vs_llvmpipe),
             fmt_diff(r.vs_reference),
         ));
@@ -477,12 +632,22 @@ pub fn to_table(rows: &[Row]) -> String {
     s
 }
 
+/// The ratio column: `0.912 [0.884-0.951]` (median of the paired ratios and their
+/// quartiles) for minigl rows, the ratio of medians for Mesa rows.
+fn ratio_text(r: &Row) -> String {
+    match (r.ratio, r.ratio_spread) {
+        (Some(x), Some((a, b))) => format!("{x:.3} [{a:.3}-{b:.3}]"),
+        (Some(x), None) => format!("{x:.3}"),
+        _ => "-".to_string(),
+    }
+}
+
 /// What the table's columns mean, printed under it.
 pub const TABLE_LEGEND: &str = "\
-work: workload (W1 lecture cube, W2 lit sphere, W3 lit full-screen quads, W3u W3 unlit, W4 tiny triangles, W5 Phong pyramid)
+work: workload (W1 lecture cube, W2 lit sphere, W3 lit full-screen quads, W3u W3 unlit, W4 tiny triangles, W5 Phong pyramid, W6 a classic program's frame: display list of GLUT shapes, three lights)
 thr: threads (minigl's rasterizer threads; llvmpipe's LP_NUM_THREADS, 0 = on the calling thread; def = the driver's default)
 rate: throughput (Mpix/s filled or Mtri/s drawn)
-×llvm0: time relative to llvmpipe with LP_NUM_THREADS=0 in this run (below 1: faster)
+×llvm0: time relative to llvmpipe with LP_NUM_THREADS=0 in this run (below 1: faster); minigl rows: median of per-frame ratios, the frames timed in pairs (minigl, llvmpipe, minigl, ...), [first-third quartile]
 vs llvmpipe, vs reference: colour difference from llvmpipe (LP_NUM_THREADS=0) and from minigl's reference profile: largest channel difference / mean over RGB / pixels differing by more than 2
 ";
 
@@ -491,6 +656,11 @@ pub fn run_bench(args: &BenchArgs) -> Result<ExitCode, String> {
     if args.memory_probe.as_deref() == Some(LONG_PRIMITIVE) {
         let m = long_primitive_probe()?;
         println!("memory {} {}", m.peak_bytes, m.framebuffer_bytes);
+        return Ok(ExitCode::SUCCESS);
+    }
+    if let Some(arg) = &args.instructions_probe {
+        let (w, p, frames) = parse_probe_arg(arg)?;
+        instructions_probe(w, p, frames)?;
         return Ok(ExitCode::SUCCESS);
     }
     if let Some(name) = &args.memory_probe {
@@ -538,7 +708,12 @@ pub fn run_bench(args: &BenchArgs) -> Result<ExitCode, String> {
     if args.json {
         println!("{}", to_json(&rows));
     } else {
-        print!("{}{}", to_table(&rows), memory_lines(&rows));
+        print!(
+            "{}{}{}",
+            to_table(&rows),
+            memory_lines(&rows),
+            instruction_lines(&rows)
+        );
         match memory_probe_in_child(LONG_PRIMITIVE) {
             Ok(m) => print!("{}", long_primitive_line(m)),
             Err(e) => eprintln!("minigl bench: {e}"),
@@ -572,6 +747,30 @@ mod tests {
     }
 
     #[test]
+    fn quantiles_are_nearest_rank() {
+        let mut v = vec![5.0, 1.0, 4.0, 2.0, 3.0];
+        assert_eq!(quantile(&mut v, 0.5), 3.0);
+        assert_eq!(quantile(&mut v, 0.25), 2.0);
+        assert_eq!(quantile(&mut v, 0.75), 4.0);
+        assert!(quantile(&mut [], 0.5).is_nan());
+    }
+
+    #[test]
+    fn paired_timing_interleaves_and_keeps_every_b_frame() {
+        let order = std::cell::RefCell::new(Vec::new());
+        let mut b_times = Vec::new();
+        let p = time_paired(
+            3,
+            || order.borrow_mut().push('a'),
+            || order.borrow_mut().push('b'),
+            &mut b_times,
+        );
+        assert_eq!(order.borrow().iter().collect::<String>(), "abababab");
+        assert_eq!(b_times.len(), 3);
+        assert!(p.spread.0 <= p.ratio && p.ratio <= p.spread.1, "{p:?}");
+    }
+
+    #[test]
     fn json_has_the_documented_keys() {
         let r = Row {
             workload: "W3",
@@ -586,7 +785,9 @@ mod tests {
                 over2: 0,
             }),
             vs_reference: None,
-            ratio: None,
+            ratio: Some(0.5),
+            ratio_spread: Some((0.25, 0.75)),
+            instructions: Some(1.5e6),
             memory: Some(Memory {
                 peak_bytes: 9 << 20,
                 framebuffer_bytes: 8 << 20,
@@ -597,9 +798,16 @@ mod tests {
             profile: "-".into(),
             threads: None,
             memory: None,
+            ratio_spread: None,
+            instructions: None,
             ..r.clone()
         };
         let j = to_json(&[r, mesa]);
+        assert!(
+            j.contains("\"ratio_vs_llvmpipe\":0.5000,\"ratio_q1\":0.2500,\"ratio_q3\":0.7500"),
+            "{j}"
+        );
+        assert!(j.contains("\"ratio_q1\":null,\"ratio_q3\":null"), "{j}");
         for key in [
             "workload",
             "renderer",
@@ -619,9 +827,11 @@ mod tests {
         );
         assert!(j.contains("\"profile\":\"exact\",\"threads\":2,"), "{j}");
         assert!(
-            j.contains("\"memory_bytes\":9437184,\"framebuffer_bytes\":8388608}"),
+            j.contains("\"memory_bytes\":9437184,\"framebuffer_bytes\":8388608,"),
             "{j}"
         );
         assert_eq!(j.matches("memory_bytes").count(), 1, "{j}");
+        assert!(j.contains(",\"instructions_per_frame\":1500000"), "{j}");
+        assert_eq!(j.matches("instructions_per_frame").count(), 1, "{j}");
     }
 }

@@ -288,7 +288,7 @@ pub fn to_html(rows: &[Row], png: &str) -> String {
             r.ms_per_frame,
             r.rate.1,
             escape(r.rate.0),
-            r.ratio.map_or("-".to_string(), |x| format!("{x:.3}")),
+            super::ratio_text(r),
             diff_cells(r.vs_llvmpipe),
             diff_cells(r.vs_reference),
         ));

@@ -19,17 +19,21 @@ pub enum Workload {
     W4,
     /// Lecture pyramid, phong, 256² (minigl only).
     W5,
+    /// A classic program's frame, 512²: a display list of GLUT shapes (freeglut's vertex
+    /// arrays) called nine times under three lights.
+    W6,
 }
 
 impl Workload {
     /// Every workload, in report order.
-    pub const ALL: [Workload; 6] = [
+    pub const ALL: [Workload; 7] = [
         Workload::W1,
         Workload::W2,
         Workload::W3,
         Workload::W3u,
         Workload::W4,
         Workload::W5,
+        Workload::W6,
     ];
 
     /// Short name.
@@ -41,6 +45,7 @@ impl Workload {
             Workload::W3u => "W3u",
             Workload::W4 => "W4",
             Workload::W5 => "W5",
+            Workload::W6 => "W6",
         }
     }
 
@@ -48,7 +53,7 @@ impl Workload {
     pub fn size(self) -> u32 {
         match self {
             Workload::W1 | Workload::W5 => 256,
-            Workload::W2 => 512,
+            Workload::W2 | Workload::W6 => 512,
             Workload::W3 | Workload::W3u | Workload::W4 => 1024,
         }
     }
@@ -56,7 +61,9 @@ impl Workload {
     /// The throughput unit and how many of it one frame has.
     pub fn units(self) -> (&'static str, f64) {
         match self {
-            Workload::W1 | Workload::W5 => ("Mpix/s", f64::from(self.size() * self.size())),
+            Workload::W1 | Workload::W5 | Workload::W6 => {
+                ("Mpix/s", f64::from(self.size() * self.size()))
+            }
             Workload::W2 => ("Mtri/s", sphere(SPHERE_N, SPHERE_N).len() as f64 / 3.0),
             Workload::W3 | Workload::W3u => ("Mpix/s", 32.0 * f64::from(self.size() * self.size())),
             Workload::W4 => ("Mtri/s", W4_TRIANGLES as f64),
@@ -70,6 +77,12 @@ impl Workload {
 }
 
 const SPHERE_N: usize = 100;
+
+/// The display list W6 compiles on its first frame and calls on every frame.
+const W6_LIST: GLuint = 1;
+
+/// W6's grid of list calls: columns and rows.
+const W6_GRID: usize = 3;
 const W4_TRIANGLES: usize = 200_000;
 
 /// Pre-built geometry of the workloads.
@@ -242,6 +255,66 @@ pub fn draw<G: Gl>(w: Workload, data: &Data, gl: &mut G) {
             }
             gl.end();
         }
+        Workload::W6 => classic_frame(gl, n),
     }
     gl.finish();
+}
+
+/// W6: what a classic GLUT program draws each frame. Its shapes were compiled once into
+/// a display list (freeglut draws them with `glVertexPointer`/`glNormalPointer` and
+/// `glDrawElements`/`glDrawArrays`; the list holds the arrays as they were at compile
+/// time); the frame sets three lights and calls the list on a 3x3 grid, each with its
+/// own material.
+fn classic_frame<G: Gl>(gl: &mut G, n: GLsizei) {
+    gl.viewport(0, 0, n, n);
+    gl.clear_color(0.1, 0.1, 0.15, 1.0);
+    gl.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl.enable(GL_DEPTH_TEST);
+    gl.enable(GL_LIGHTING);
+    gl.enable(GL_NORMALIZE);
+    gl.shade_model(GL_SMOOTH);
+    gl.matrix_mode(GL_PROJECTION);
+    gl.load_identity();
+    gl.glu_perspective(40.0, 1.0, 1.0, 30.0);
+    gl.matrix_mode(GL_MODELVIEW);
+    gl.load_identity();
+    gl.glu_look_at(0.0, 2.0, 9.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0);
+    let lights = [
+        (GL_LIGHT0, [4.0, 4.0, 6.0, 1.0], [1.0, 0.9, 0.8, 1.0]),
+        (GL_LIGHT1, [-5.0, 1.0, 2.0, 1.0], [0.3, 0.4, 0.9, 1.0]),
+        (GL_LIGHT2, [0.0, -1.0, 1.0, 0.0], [0.4, 0.4, 0.3, 1.0]),
+    ];
+    for (light, pos, color) in lights {
+        gl.enable(light);
+        gl.lightfv(light, GL_POSITION, &pos);
+        gl.lightfv(light, GL_DIFFUSE, &color);
+        gl.lightfv(light, GL_SPECULAR, &color);
+    }
+    gl.lightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.05);
+    if gl.is_list(W6_LIST) == 0 {
+        gl.new_list(W6_LIST, GL_COMPILE);
+        gl.glut_solid_torus(0.25, 0.6, 24, 36);
+        gl.glut_solid_sphere(0.45, 32, 16);
+        gl.push_matrix();
+        gl.translatef(0.0, 0.0, 0.3);
+        gl.glut_solid_teapot(0.4);
+        gl.pop_matrix();
+        gl.end_list();
+    }
+    gl.materialfv(GL_FRONT, GL_SPECULAR, &[0.8, 0.8, 0.8, 1.0]);
+    gl.materialf(GL_FRONT, GL_SHININESS, 40.0);
+    for i in 0..W6_GRID * W6_GRID {
+        let (col, row) = ((i % W6_GRID) as f32, (i / W6_GRID) as f32);
+        let k = i as f32 / (W6_GRID * W6_GRID) as f32;
+        gl.materialfv(
+            GL_FRONT,
+            GL_DIFFUSE,
+            &[0.3 + 0.7 * k, 0.8 - 0.5 * k, 0.4, 1.0],
+        );
+        gl.push_matrix();
+        gl.translatef(2.2 * (col - 1.0), 2.0 * (row - 1.0), 0.0);
+        gl.rotatef(30.0 * i as f32, 0.3, 1.0, 0.2);
+        gl.call_list(W6_LIST);
+        gl.pop_matrix();
+    }
 }
