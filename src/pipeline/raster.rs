@@ -614,7 +614,45 @@ fn write<D: DepthTest, B: Blend>(
 pub(crate) const SMALL: usize = 16;
 
 /// Fills a triangle: every pixel whose centre passes the three edge functions.
+///
+/// The per-pixel plane evaluation is two fused multiply-adds per attribute (plane step 3
+/// in `setup`). On an x86-64 CPU with FMA the loops run compiled with that feature, so
+/// each is one instruction; elsewhere each is the C library's `fmaf`. The bytes are the
+/// same either way (both round once).
+#[inline]
 pub fn fill_triangle<S: Shader, D: DepthTest, B: Blend>(
+    rows: &mut Rows<'_, '_>,
+    target: &Target<B>,
+    cov: &Coverage,
+    z: &Plane,
+    shader: &S,
+) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("fma") {
+        // SAFETY: `fill_triangle_fma` only requires the CPU to have the FMA instructions,
+        // which was just checked; it is otherwise `fill_triangle_any`, a safe function.
+        return unsafe { fill_triangle_fma::<S, D, B>(rows, target, cov, z, shader) };
+    }
+    fill_triangle_any::<S, D, B>(rows, target, cov, z, shader);
+}
+
+/// [`fill_triangle_any`] compiled with the FMA instructions.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "fma")]
+fn fill_triangle_fma<S: Shader, D: DepthTest, B: Blend>(
+    rows: &mut Rows<'_, '_>,
+    target: &Target<B>,
+    cov: &Coverage,
+    z: &Plane,
+    shader: &S,
+) {
+    fill_triangle_any::<S, D, B>(rows, target, cov, z, shader);
+}
+
+/// [`fill_triangle`] for any CPU (inlined into each caller, so that it is compiled with
+/// the caller's target features).
+#[inline(always)]
+fn fill_triangle_any<S: Shader, D: DepthTest, B: Blend>(
     rows: &mut Rows<'_, '_>,
     target: &Target<B>,
     cov: &Coverage,
@@ -633,7 +671,7 @@ pub fn fill_triangle<S: Shader, D: DepthTest, B: Blend>(
 /// processed one at a time ([`scalar_span`]): the rows of such triangles hold one to a
 /// few pixels, for which the staged chunk loops of [`fill_rows`] cost more in setup than
 /// the pixels themselves. The pixels, values and writes are those of [`fill_rows`].
-#[inline]
+#[inline(always)]
 fn fill_small<S: Shader, D: DepthTest, B: Blend>(
     rows: &mut Rows<'_, '_>,
     target: &Target<B>,
@@ -803,6 +841,7 @@ pub(crate) fn write_words<D: DepthTest, B: Blend>(
 }
 
 /// [`fill_triangle`] row by row: spans by division, processed in chunks of [`CHUNK`].
+#[inline(always)]
 fn fill_rows<S: Shader, D: DepthTest, B: Blend>(
     rows: &mut Rows<'_, '_>,
     target: &Target<B>,

@@ -120,31 +120,13 @@ impl Edge {
 //    the pixel index is block origin plus offset, an exact integer.
 
 /// `a * b + c` rounded once, as llvmpipe's `llvm.fmuladd` on an FMA CPU (plane step 3).
-/// Computed without the FMA instruction (baseline x86-64 has none): the product of two
-/// floats is exact in double precision, the sum is rounded to double with the
-/// round-to-odd correction (`two_sum` error term), after which rounding to single
-/// precision is the correctly rounded fused result (double has more than 2 x 24 + 2
-/// bits).
+/// `f32::mul_add` rounds once on every target: it is the FMA instruction where the code
+/// is compiled with that feature (the rasterizer's per-pixel loops are, on CPUs that
+/// have it: `raster::fill_triangle`), and the C library's correctly rounded `fmaf`
+/// elsewhere, so both give the same bytes.
 #[inline(always)]
 pub fn fmadd(a: f32, b: f32, c: f32) -> f32 {
-    let p = f64::from(a) * f64::from(b);
-    let c = f64::from(c);
-    let s = p + c;
-    let bb = s - p;
-    let err = (p - (s - bb)) + (c - bb);
-    let bits = s.to_bits();
-    // Round to odd: an inexact even result moves to its odd neighbour toward the exact
-    // value (for finite sums only; `err` is NaN for infinite ones).
-    let odd = if s.is_finite() && err != 0.0 && bits & 1 == 0 {
-        if (err > 0.0) == (s > 0.0) {
-            bits + 1
-        } else {
-            bits - 1
-        }
-    } else {
-        bits
-    };
-    f64::from_bits(odd) as f32
+    a.mul_add(b, c)
 }
 
 /// An attribute plane over the pixel indices of llvmpipe's y-down frame (plane step 3):
