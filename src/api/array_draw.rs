@@ -511,6 +511,17 @@ impl Context {
         true
     }
 
+    /// The immediate-mode calls `glArrayElement(i)` stands for (GL 1.5 section 2.8),
+    /// converted as `glArrayElement` converts; `None` (and the error recorded) when an
+    /// enabled array does not hold element `i`. For callers that issue the element as
+    /// those calls themselves, such as a C library whose arrays live in C memory and
+    /// whose `glArrayElement` may come between `glBegin` and `glEnd`.
+    pub fn array_element_calls(&mut self, i: usize) -> Option<Vec<Call>> {
+        let mut out = Vec::new();
+        self.element_calls("glArrayElement", i, &mut out)
+            .then_some(out)
+    }
+
     /// The calls a display list compiles for a draw of `indices` as `mode`:
     /// `glBegin`, the elements, `glEnd`.
     pub(crate) fn draw_calls(

@@ -80,6 +80,13 @@ pub struct CContext {
     pub y_up: bool,
     /// Whether the context's first unmodelled feature was reported.
     pub reported_unmodelled: bool,
+    /// The program's vertex array pointers (see `client_memory.rs`).
+    pub pointers: crate::client_memory::Pointers,
+    /// A one-pixel context on which `glArrayElement` converts its element.
+    pub scratch: Option<Box<Context>>,
+    /// This context's quadrics mirroring the program's (see `quadrics.rs`): by the
+    /// program's quadric, minigl's handle and the settings it was last given.
+    pub quadrics: HashMap<usize, (u32, minigl::glu::Quadric)>,
 }
 
 impl CContext {
@@ -92,6 +99,9 @@ impl CContext {
             row_length: 0,
             y_up: true,
             reported_unmodelled: false,
+            pointers: Default::default(),
+            scratch: None,
+            quadrics: HashMap::new(),
         }
     }
 

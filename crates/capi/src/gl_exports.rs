@@ -12,10 +12,10 @@
 //! - `T *` results are written back with the count GL writes, and not at all when the
 //!   call raised an error (GL leaves them unchanged then).
 //! - With no current context the call does nothing and returns 0, as in Mesa.
-//! - Client memory (`mem`/`mems` parameters: vertex arrays, `glDrawElements`' indices,
-//!   `glCallLists`' names) must be copied from the user's pointers at each draw, by the
-//!   extent the draw reads; until this library does that, such a function reports
-//!   itself as outside the modelled subset ([`pending`]) and does nothing.
+//! - The functions that read client memory (vertex arrays, `glDrawElements`' indices,
+//!   `glCallLists`' names) and those whose effect on it the C layer follows (the draws,
+//!   `glArrayElement`, the client attribute stack) are written by hand in
+//!   [`client_memory`](crate::client_memory), which copies what each draw reads.
 #![allow(clippy::missing_safety_doc, clippy::too_many_arguments)]
 
 use crate::context::{self, CContext};
@@ -29,7 +29,7 @@ use minigl::GlError;
 pub const MAX_READ_BYTES: usize = 1 << 30;
 
 /// Reads `n` values of an input array; `None` for a null pointer.
-fn read_in<T: Copy>(p: *const T, n: usize) -> Option<Vec<T>> {
+pub(crate) fn read_in<T: Copy>(p: *const T, n: usize) -> Option<Vec<T>> {
     if p.is_null() {
         return None;
     }
@@ -105,26 +105,14 @@ pub(crate) fn after_call(cc: &mut CContext) {
     cc.flush_trace();
 }
 
-/// Why a wrapper does not make its call.
-enum Refusal {
-    /// A GL error (a null pointer, a size too large).
-    Error(GlError),
-    /// The function reads client memory, which the C layer does not hand over yet
-    /// (made only by the wrappers of functions with `mem`/`mems` parameters).
-    #[allow(dead_code)]
-    ClientMemory,
-}
-
-impl From<GlError> for Refusal {
-    fn from(e: GlError) -> Refusal {
-        Refusal::Error(e)
-    }
-}
+pub use crate::client_memory::{
+    array_element, call_lists, color_pointer, draw_arrays, draw_elements, draw_range_elements,
+    edge_flag_pointer, interleaved_arrays, multi_draw_arrays, multi_draw_elements, normal_pointer,
+    pop_client_attrib, push_client_attrib, tex_coord_pointer, vertex_pointer,
+};
 
 macro_rules! c_type {
     (val $t:ty) => { $t };
-    (mem $t:ident) => { *const std::ffi::c_void };
-    (mems $t:ident) => { *const *const std::ffi::c_void };
     (in [$t:ty; $n:literal]) => { *const $t };
     (in [$t:ty]) => { *const $t };
     (out [$t:ty; $n:literal]) => { *mut $t };
@@ -145,14 +133,6 @@ macro_rules! take {
     (val $t:tt, $p:ident, $c:expr, $ints:expr) => {
         Ok::<_, GlError>(((), $p))
     };
-    (mem $t:ident, $p:ident, $c:expr, $ints:expr) => {{
-        let _ = $p;
-        Err::<((), minigl::gl::$t), Refusal>(Refusal::ClientMemory)
-    }};
-    (mems $t:ident, $p:ident, $c:expr, $ints:expr) => {{
-        let _ = $p;
-        Err::<((), Vec<minigl::gl::$t>), Refusal>(Refusal::ClientMemory)
-    }};
     (in [$t:ty; $n:literal], $p:ident, $c:expr, $ints:expr) => {
         read_in($p, $n)
             .map(|v| {
@@ -192,12 +172,6 @@ macro_rules! pass {
     (out [$t:ty], $h:ident) => {
         &mut $h.1[..]
     };
-    (mem $t:ident, $h:ident) => {
-        &$h.1
-    };
-    (mems $t:ident, $h:ident) => {
-        &$h.1[..]
-    };
 }
 
 macro_rules! give_back {
@@ -219,14 +193,6 @@ macro_rules! after {
     ($m:ident, $cc:ident) => {};
 }
 
-/// True when a parameter list has client memory (`mem`/`mems`).
-macro_rules! reads_client_memory {
-    () => { false };
-    (mem $($rest:ident)*) => { true };
-    (mems $($rest:ident)*) => { true };
-    ($k:ident $($rest:ident)*) => { reads_client_memory!($($rest)*) };
-}
-
 macro_rules! ret_ty {
     () => {
         ()
@@ -238,7 +204,28 @@ macro_rules! ret_ty {
 
 macro_rules! define_c_gl {
     ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)?;)*) => {
-        $(
+        $( c_gl_entry!($method $cname ($($p : $kind $t),*) $(-> $ret)?); )*
+    };
+}
+
+/// One wrapper; the functions of `client_memory.rs` are skipped here.
+macro_rules! c_gl_entry {
+    (vertex_pointer $($x:tt)*) => {};
+    (normal_pointer $($x:tt)*) => {};
+    (color_pointer $($x:tt)*) => {};
+    (edge_flag_pointer $($x:tt)*) => {};
+    (tex_coord_pointer $($x:tt)*) => {};
+    (interleaved_arrays $($x:tt)*) => {};
+    (push_client_attrib $($x:tt)*) => {};
+    (pop_client_attrib $($x:tt)*) => {};
+    (array_element $($x:tt)*) => {};
+    (draw_arrays $($x:tt)*) => {};
+    (draw_elements $($x:tt)*) => {};
+    (draw_range_elements $($x:tt)*) => {};
+    (multi_draw_arrays $($x:tt)*) => {};
+    (multi_draw_elements $($x:tt)*) => {};
+    (call_lists $($x:tt)*) => {};
+    ($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)?) => {
             #[doc = concat!("`", $cname, "`, on the current context.")]
             #[export_name = $cname]
             pub unsafe extern "C" fn $method($($p: c_type!($kind $t)),*) -> ret_ty!($($ret)?) {
@@ -251,14 +238,10 @@ macro_rules! define_c_gl {
                         };
                         $(
                             #[allow(unused_mut)]
-                            let mut $p = match take!($kind $t, $p, $cname, ints).map_err(Refusal::from) {
+                            let mut $p = match take!($kind $t, $p, $cname, ints) {
                                 Ok(h) => h,
-                                Err(Refusal::Error(e)) => {
+                                Err(e) => {
                                     backend.context_mut().report_error(e);
-                                    return Default::default();
-                                }
-                                Err(Refusal::ClientMemory) => {
-                                    crate::unmodelled::report($cname);
                                     return Default::default();
                                 }
                             };
@@ -277,7 +260,6 @@ macro_rules! define_c_gl {
                     .unwrap_or_default()
                 })
             }
-        )*
     };
 }
 
@@ -285,13 +267,6 @@ minigl::for_each_gl_function!(define_c_gl);
 
 macro_rules! define_address {
     ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)?;)*) => {
-        /// The modelled functions whose C wrappers still report themselves: they read
-        /// client memory, which this library does not copy from C pointers yet.
-        pub fn pending(name: &str) -> bool {
-            const FLAGS: &[(&str, bool)] = &[$(($cname, reads_client_memory!($($kind)*))),*];
-            FLAGS.iter().any(|&(n, pending)| pending && n == name)
-        }
-
         /// The address of the generated wrapper named `name`.
         pub fn address(name: &str) -> Option<*const std::ffi::c_void> {
             Some(match name {

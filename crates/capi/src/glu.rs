@@ -1,44 +1,56 @@
-//! GLU: the matrix helpers (`gluPerspective`, `gluLookAt`, `gluOrtho2D`) are part of
-//! minigl's function list and exported by `gl_exports.rs`; this file adds GLU's strings.
-//! Every other GLU function is exported by `unmodelled.rs`. A program may link the
-//! system's libGLU instead: its GL calls then resolve to minigl's when minigl comes
-//! first in the link order (or is preloaded).
+//! GLU's strings, which need no context: `gluErrorString` and `gluGetString`, as
+//! minigl's GLU words them (libGLU 9.0.2's texts). Every other GLU function minigl
+//! provides is exported by [`utility_exports`](crate::utility_exports); the rest
+//! (NURBS, tessellators, mipmaps) by `unmodelled.rs`. A program may link the system's
+//! libGLU instead: its GL calls then resolve to minigl's when minigl comes first in the
+//! link order (or is preloaded).
 #![allow(non_snake_case)]
 
+use std::collections::HashMap;
 use std::ffi::c_char;
+use std::sync::{Mutex, OnceLock};
 
-/// The string `gluErrorString(error)` returns for a GL or GLU error code, as SGI's GLU
-/// words them; NULL for other codes.
-pub fn error_string(error: u32) -> Option<&'static [u8]> {
-    Some(match error {
-        0 => b"no error\0",
-        0x0500 => b"invalid enumerant\0",
-        0x0501 => b"invalid value\0",
-        0x0502 => b"invalid operation\0",
-        0x0503 => b"stack overflow\0",
-        0x0504 => b"stack underflow\0",
-        0x0505 => b"out of memory\0",
-        100_900 => b"invalid enumerant\0",
-        100_901 => b"invalid value\0",
-        100_902 => b"out of memory\0",
-        100_904 => b"invalid operation\0",
-        _ => return None,
+/// `s` as a NUL-terminated C string that lives as long as the process (one copy per
+/// distinct string: GLU's strings are a fixed set).
+fn c_string(s: &'static str) -> *const u8 {
+    type Strings = HashMap<&'static str, Box<[u8]>>;
+    static STRINGS: OnceLock<Mutex<Strings>> = OnceLock::new();
+    let mut map = crate::context::lock(STRINGS.get_or_init(Default::default));
+    map.entry(s)
+        .or_insert_with(|| s.bytes().chain([0]).collect())
+        .as_ptr()
+}
+
+/// `gluErrorString(error)`: the text of a GL or GLU error code; NULL for others.
+#[no_mangle]
+pub extern "C" fn gluErrorString(error: u32) -> *const u8 {
+    crate::guard::guard("gluErrorString", std::ptr::null(), || {
+        minigl::glu::error_string(error).map_or(std::ptr::null(), c_string)
     })
 }
 
-/// `gluErrorString(error)`.
-#[no_mangle]
-pub extern "C" fn gluErrorString(error: u32) -> *const u8 {
-    error_string(error).map_or(std::ptr::null(), <[u8]>::as_ptr)
-}
-
-/// `gluGetString(name)`: `GLU_VERSION` is "1.3", `GLU_EXTENSIONS` empty.
+/// `gluGetString(name)`: `GLU_VERSION` is "1.3", `GLU_EXTENSIONS` empty; NULL for others.
 #[no_mangle]
 pub extern "C" fn gluGetString(name: u32) -> *const c_char {
-    let s: &'static [u8] = match name {
-        100_800 => b"1.3\0",
-        100_801 => b"\0",
-        _ => return std::ptr::null(),
-    };
-    s.as_ptr().cast()
+    crate::guard::guard("gluGetString", std::ptr::null(), || {
+        minigl::glu::get_string(name).map_or(std::ptr::null(), |s| c_string(s).cast())
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::ffi::CStr;
+
+    #[test]
+    fn strings_are_libglus() {
+        // SAFETY: non-null results are NUL-terminated strings that live forever.
+        let text = |p: *const u8| unsafe { CStr::from_ptr(p.cast()) }.to_str().unwrap();
+        assert_eq!(text(gluErrorString(0x0503)), "stack overflow");
+        assert_eq!(text(gluErrorString(100_901)), "invalid value");
+        assert!(gluErrorString(0x7000_1234).is_null());
+        assert_eq!(text(gluGetString(100_800).cast()), "1.3");
+        assert!(gluGetString(1).is_null());
+        assert_eq!(gluErrorString(0x0503), gluErrorString(0x0503), "one copy");
+    }
 }

@@ -7,6 +7,9 @@
 //!   function through which every "pixels needed now" point passes ([`context::present`])
 //! - [`buffer`]: the OSMesa user buffer's formats and types
 //! - [`gl_exports`]: the `gl*` entry points, generated from `minigl::for_each_gl_function!`
+//! - [`client_memory`]: the entry points that read C memory (vertex arrays, indices,
+//!   list names), copying what each draw reads
+//! - [`utility_exports`], [`quadrics`]: minigl's GLU and GLUT shapes with their C names
 //! - [`unmodelled`]: every other GL 1.x entry point, reporting itself once
 //! - [`osmesa`], [`glu`], [`glut`]: the other three APIs
 //! - [`trace`]: `MINIGL_TRACE=out.glt` records every call as a `.glt` stream
@@ -25,6 +28,7 @@ macro_rules! warn {
 }
 
 pub mod buffer;
+pub mod client_memory;
 pub mod composite;
 pub mod context;
 pub mod gl_exports;
@@ -33,9 +37,11 @@ pub mod glut;
 pub mod guard;
 pub mod osmesa;
 pub mod procs;
+pub mod quadrics;
 pub mod strings;
 pub mod through_c;
 pub mod trace;
 pub mod unmodelled;
+pub mod utility_exports;
 
 pub use minigl;

@@ -104,9 +104,7 @@ fn missing_features(p: &Program) -> Vec<&'static str> {
     p.needs
         .iter()
         .map(|f| feature_function(f))
-        .filter(|(func, _)| {
-            minigl_c::unmodelled::STUBBED.contains(func) || minigl_c::gl_exports::pending(func)
-        })
+        .filter(|(func, _)| minigl_c::unmodelled::STUBBED.contains(func))
         .map(|(_, what)| what)
         .collect()
 }
