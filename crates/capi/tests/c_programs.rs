@@ -536,6 +536,56 @@ fn minigl_trace_records_a_replayable_stream() {
     std::fs::remove_dir_all(&work).ok();
 }
 
+/// Client arrays in a trace: the programs that draw from C arrays (interleaved,
+/// strided, ranged, multi-draws, `glArrayElement`, lists compiled from arrays, GLU
+/// quadrics) write every draw with the arrays it reads, and the trace replays on
+/// minigl to the program's own frame byte for byte, and on Mesa (OSMesa, llvmpipe)
+/// within the program's class.
+#[test]
+fn traced_client_arrays_replay_on_minigl_and_mesa() {
+    let work = std::env::temp_dir().join(format!("minigl-c-trace-arrays-{}", std::process::id()));
+    std::fs::create_dir_all(&work).unwrap();
+    for name in ["osmesa_array_paths", "osmesa_lists_arrays_quadrics"] {
+        let program = parse_program(&repo().join(format!("examples/c/{name}.c"))).unwrap();
+        let bin = work.join(name);
+        cc(&program, &bin, true).unwrap();
+        let trace = work.join(format!("{name}.glt"));
+        let frame_path = work.join(format!("{name}.ppm"));
+        let mut cmd = Command::new(&bin);
+        cmd.arg(&frame_path).env("MINIGL_TRACE", &trace);
+        let (status, _, err) = run(cmd);
+        assert_eq!(status, Some(0), "{name}: {err}");
+        let text = std::fs::read_to_string(&trace).unwrap();
+        assert!(
+            text.lines()
+                .any(|l| l.starts_with("glVertexPointer") && l.contains('{') && !l.contains("{}")),
+            "{name}: the trace carries the arrays"
+        );
+        let stream = minigl::glt::parse(&text, &trace.display().to_string()).unwrap();
+        let (ctx, _) = minigl::glt::replay_minigl(&stream).unwrap();
+        let frame = read_image(&frame_path).unwrap();
+        assert_eq!(
+            frame,
+            read_image_from(ctx.to_image()),
+            "{name}: the trace replays on minigl to the program's frame"
+        );
+        let mesa = minigl_conformance::run::render_mesa(
+            &stream,
+            minigl_mesa::Backend::OsMesa,
+            minigl_mesa::Driver::Llvmpipe,
+        )
+        .unwrap();
+        let c = compare(
+            program.class,
+            &frame,
+            &read_image_from(mesa.image),
+            program.bg,
+        );
+        assert!(c.passed(), "{name} on Mesa: {}", c.failures.join("; "));
+    }
+    std::fs::remove_dir_all(&work).ok();
+}
+
 /// An image with alpha made opaque, as frames are compared.
 fn read_image_from(img: RgbaImage) -> RgbaImage {
     let mut img = img;
