@@ -1,4 +1,4 @@
-/* minigl-test: glut SHADED bg=0,0,0 needs=quadrics */
+/* minigl-test: glut SHADED bg=0,0,0 needs=quadrics glu=system */
 /* GLU quadrics in a GLUT window: a smooth sphere, a flat-shaded cylinder, a partial disk,
  * lit by one light. */
 #include <GL/glut.h>

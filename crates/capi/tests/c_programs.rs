@@ -9,10 +9,11 @@
 //! Every frame of the two minigl runs is compared with the reference under the class
 //! the program's first line names (`/* minigl-test: KIND CLASS key=value… */`, classes
 //! as in the conformance corpus). Keys: `bg=R,G,B` the clear colour (for coverage),
-//! `frames=N` GLUT frames, `glu=system` link the system's libGLU in the linked build
-//! too, `stdout=same` the program's output must equal the reference's, `needs=F,…`
-//! features whose functions must be modelled for the program to run (it is skipped,
-//! saying so, while one of them is a reporting stub).
+//! `frames=N` GLUT frames, `glu=system` link the system's libGLU before minigl in the
+//! linked build (libGLU's functions run, their GL calls on minigl), `stdout=same` the
+//! program's output must equal the reference's, `needs=F,…` features whose functions
+//! must be modelled for the program to run (it is skipped, saying so, while one of
+//! them is a reporting stub).
 //!
 //! The table of results is printed and written to `target/c-programs.md`.
 
@@ -116,12 +117,14 @@ fn cc(p: &Program, out: &Path, minigl: bool) -> Result<(), String> {
     if minigl {
         let lib = lib_dir();
         cmd.arg("-I").arg(repo().join("crates/capi/include"));
-        cmd.arg(format!("-L{}", lib.display()))
-            .arg("-lminigl_c")
-            .arg(format!("-Wl,-rpath,{}", lib.display()));
+        cmd.arg(format!("-L{}", lib.display()));
         if p.system_glu {
+            // libGLU first: its functions are the ones called, and its GL calls
+            // resolve to minigl's (libGL, which libGLU needs, comes later).
             cmd.arg("-lGLU");
         }
+        cmd.arg("-lminigl_c")
+            .arg(format!("-Wl,-rpath,{}", lib.display()));
     } else if p.glut {
         cmd.args(["-lglut", "-lGLU", "-lGL"]);
     } else {
@@ -135,6 +138,16 @@ fn cc(p: &Program, out: &Path, minigl: bool) -> Result<(), String> {
             out.display(),
             String::from_utf8_lossy(&o.stderr)
         ));
+    }
+    if minigl && p.system_glu {
+        let d = Command::new("readelf").arg("-d").arg(out).output();
+        let dynamic = d.map(|d| String::from_utf8_lossy(&d.stdout).into_owned());
+        if !dynamic.as_deref().unwrap_or("").contains("[libGLU.so.1]") {
+            return Err(format!(
+                "{} does not use the system's libGLU",
+                out.display()
+            ));
+        }
     }
     Ok(())
 }
