@@ -123,6 +123,9 @@ pub fn capi(data: &[u8]) {
     let caught = minigl_c::guard::panics_caught();
     let mut b = Bytes(data);
     let mut contexts: Vec<OSMesaContext> = Vec::new();
+    // One for the whole input: the client memory it hands the C layer stays alive (and
+    // declared) from the pointer call to the draws that read it.
+    let mut through = ThroughC::default();
     let mut buffers: Vec<Vec<u8>> = Vec::new();
     let mut calls = 0;
     while !b.0.is_empty() && calls < MAX_CALLS {
@@ -201,11 +204,11 @@ pub fn capi(data: &[u8]) {
             }
             8 => null_call(b.small(10)),
             9 => {
-                minigl::Gl::finish(&mut ThroughC::default());
+                minigl::Gl::finish(&mut through);
             }
             _ => {
                 if let Some(call) = random_call(&mut b) {
-                    glt::replay_call(&call, &mut ThroughC::default());
+                    glt::replay_call(&call, &mut through);
                 }
             }
         }

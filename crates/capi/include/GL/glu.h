@@ -1,8 +1,9 @@
 /* GL/glu.h for minigl's C library: the OpenGL Utility Library 1.3 API.
  *
- * minigl provides GLU's matrix helpers (gluPerspective, gluLookAt, gluOrtho2D) and its
- * strings; the other functions are exported and report themselves as outside the
- * modelled subset. A program may link the system's libGLU instead (after -lminigl_c).
+ * minigl provides GLU's quadrics, matrix helpers (gluPerspective, gluLookAt, gluOrtho2D,
+ * gluPickMatrix), gluProject/gluUnProject and its strings, as libGLU 9.0.2 computes them;
+ * the other functions (NURBS, tessellators, mipmaps) are exported and report themselves
+ * as outside the modelled subset. A program may link the system's libGLU instead.
  *
  * Written from the GLU 1.3 specification's function and token lists. */
 #ifndef MINIGL_GLU_H
