@@ -111,8 +111,27 @@ pub use crate::client_memory::{
     pop_client_attrib, push_client_attrib, tex_coord_pointer, vertex_pointer,
 };
 
+/// Why a wrapper does not make its call.
+enum Refusal {
+    /// A GL error (a null pointer, a size too large).
+    Error(GlError),
+    /// The function reads client memory whose extent this generic wrapper cannot know:
+    /// a function of minigl's list with a `mem`/`mems` parameter that `client_memory.rs`
+    /// does not serve yet reports itself as outside the modelled subset and does nothing.
+    #[allow(dead_code)]
+    ClientMemory,
+}
+
+impl From<GlError> for Refusal {
+    fn from(e: GlError) -> Refusal {
+        Refusal::Error(e)
+    }
+}
+
 macro_rules! c_type {
     (val $t:ty) => { $t };
+    (mem $t:ident) => { *const std::ffi::c_void };
+    (mems $t:ident) => { *const *const std::ffi::c_void };
     (in [$t:ty; $n:literal]) => { *const $t };
     (in [$t:ty]) => { *const $t };
     (out [$t:ty; $n:literal]) => { *mut $t };
@@ -133,6 +152,14 @@ macro_rules! take {
     (val $t:tt, $p:ident, $c:expr, $ints:expr) => {
         Ok::<_, GlError>(((), $p))
     };
+    (mem $t:ident, $p:ident, $c:expr, $ints:expr) => {{
+        let _ = $p;
+        Err::<((), minigl::gl::$t), Refusal>(Refusal::ClientMemory)
+    }};
+    (mems $t:ident, $p:ident, $c:expr, $ints:expr) => {{
+        let _ = $p;
+        Err::<((), Vec<minigl::gl::$t>), Refusal>(Refusal::ClientMemory)
+    }};
     (in [$t:ty; $n:literal], $p:ident, $c:expr, $ints:expr) => {
         read_in($p, $n)
             .map(|v| {
@@ -171,6 +198,12 @@ macro_rules! pass {
     };
     (out [$t:ty], $h:ident) => {
         &mut $h.1[..]
+    };
+    (mem $t:ident, $h:ident) => {
+        &$h.1
+    };
+    (mems $t:ident, $h:ident) => {
+        &$h.1[..]
     };
 }
 
@@ -238,10 +271,14 @@ macro_rules! c_gl_entry {
                         };
                         $(
                             #[allow(unused_mut)]
-                            let mut $p = match take!($kind $t, $p, $cname, ints) {
+                            let mut $p = match take!($kind $t, $p, $cname, ints).map_err(Refusal::from) {
                                 Ok(h) => h,
-                                Err(e) => {
+                                Err(Refusal::Error(e)) => {
                                     backend.context_mut().report_error(e);
+                                    return Default::default();
+                                }
+                                Err(Refusal::ClientMemory) => {
+                                    crate::unmodelled::report($cname);
                                     return Default::default();
                                 }
                             };
