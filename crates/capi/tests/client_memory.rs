@@ -93,3 +93,170 @@ fn client_memory_cases_through_c_equal_minigl() {
     assert!(compared >= 20, "{compared} client-memory cases");
     assert_eq!(minigl_c::context::live_contexts(), 0);
 }
+
+mod guard_page {
+    //! Arrays placed against an inaccessible page: a copy that read one byte past what
+    //! the draw reads would fault.
+    use std::ffi::c_void;
+
+    const PAGE: usize = 4096;
+    const PROT_NONE: i32 = 0;
+    const PROT_READ_WRITE: i32 = 3;
+    const MAP_PRIVATE_ANONYMOUS: i32 = 0x22;
+
+    extern "C" {
+        fn mmap(
+            addr: *mut c_void,
+            len: usize,
+            prot: i32,
+            flags: i32,
+            fd: i32,
+            off: i64,
+        ) -> *mut c_void;
+        fn mprotect(addr: *mut c_void, len: usize, prot: i32) -> i32;
+        fn munmap(addr: *mut c_void, len: usize) -> i32;
+    }
+
+    /// A readable page followed by an inaccessible one.
+    pub struct Guarded(*mut u8);
+
+    impl Guarded {
+        pub fn new() -> Guarded {
+            // SAFETY: an anonymous private mapping of two pages; the second is made
+            // inaccessible. Both calls only change this process's own new mapping.
+            unsafe {
+                let p = mmap(
+                    std::ptr::null_mut(),
+                    2 * PAGE,
+                    PROT_READ_WRITE,
+                    MAP_PRIVATE_ANONYMOUS,
+                    -1,
+                    0,
+                );
+                assert_ne!(p as isize, -1, "mmap");
+                assert_eq!(
+                    mprotect(p.cast::<u8>().add(PAGE).cast(), PAGE, PROT_NONE),
+                    0
+                );
+                Guarded(p.cast())
+            }
+        }
+
+        /// Copies `bytes` so that they end exactly where the inaccessible page starts.
+        pub fn place(&self, bytes: &[u8]) -> *const c_void {
+            assert!(bytes.len() <= PAGE);
+            // SAFETY: the destination is inside the readable page.
+            unsafe {
+                let at = self.0.add(PAGE - bytes.len());
+                std::ptr::copy_nonoverlapping(bytes.as_ptr(), at, bytes.len());
+                at.cast()
+            }
+        }
+    }
+
+    impl Drop for Guarded {
+        fn drop(&mut self) {
+            // SAFETY: unmaps the mapping made in `new`.
+            unsafe {
+                munmap(self.0.cast(), 2 * PAGE);
+            }
+        }
+    }
+}
+
+fn floats(v: &[f32]) -> Vec<u8> {
+    v.iter().flat_map(|x| x.to_ne_bytes()).collect()
+}
+
+/// The draws read exactly their elements (arrays and indices end at an inaccessible
+/// page), and NULL pointers behave as in Mesa (arrays read as zeros, `glCallLists` calls
+/// nothing) or, where Mesa crashes (NULL indices), give `GL_INVALID_OPERATION`.
+#[test]
+fn draws_read_exactly_their_elements_and_null_pointers_are_safe() {
+    use minigl::gl::*;
+    use minigl_c::client_memory as cm;
+    use minigl_c::gl_exports as gl;
+    let mut buf = vec![0u8; 16 * 16 * 4];
+    let ctx = OSMesaCreateContextExt(minigl_c::buffer::OSMESA_RGBA, 0, 0, 0, std::ptr::null_mut());
+    assert_eq!(
+        OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 16, 16),
+        1
+    );
+    let page_v = guard_page::Guarded::new();
+    let page_c = guard_page::Guarded::new();
+    let page_i = guard_page::Guarded::new();
+    // A four-vertex array whose last element ends at the guard page; the draws use
+    // elements 1 to 3.
+    let tri = [
+        -9.0, -9.0, 0.0, -1.0, -1.0, 0.0, 1.0, -1.0, 0.0, 0.0, 1.0, 0.0f32,
+    ];
+    let v = page_v.place(&floats(&tri));
+    let colours = page_c.place(&[255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255]);
+    let pixel = |buf: &[u8]| buf[(8 * 16 + 8) * 4..(8 * 16 + 8) * 4 + 4].to_vec();
+    // SAFETY: the pointers are valid for the elements each draw reads (and no more).
+    unsafe {
+        gl::enable_client_state(GL_VERTEX_ARRAY);
+        gl::enable_client_state(GL_COLOR_ARRAY);
+        gl::vertex_pointer(3, GL_FLOAT, 0, v);
+        gl::color_pointer(3, GL_UNSIGNED_BYTE, 0, colours);
+        gl::draw_arrays(GL_TRIANGLES, 1, 3);
+        gl::finish();
+        assert_eq!(gl::get_error(), GL_NO_ERROR);
+        assert_ne!(pixel(&buf), vec![0, 0, 0, 0], "drawn");
+        // Indices ending at the guard page.
+        let idx = page_i.place(
+            &[3u16, 2, 1]
+                .iter()
+                .flat_map(|i| i.to_ne_bytes())
+                .collect::<Vec<_>>(),
+        );
+        gl::clear(GL_COLOR_BUFFER_BIT);
+        gl::draw_elements(GL_TRIANGLES, 3, GL_UNSIGNED_SHORT, idx);
+        gl::draw_range_elements(GL_TRIANGLES, 1, 3, 3, GL_UNSIGNED_SHORT, idx);
+        gl::finish();
+        assert_eq!(gl::get_error(), GL_NO_ERROR);
+        assert_ne!(pixel(&buf), vec![0, 0, 0, 0], "drawn from indices");
+        let mut p: *mut std::ffi::c_void = std::ptr::null_mut();
+        cm::glGetPointerv(0x808E, &mut p);
+        assert_eq!(
+            p.cast_const(),
+            v,
+            "glGetPointerv answers the program's pointer"
+        );
+        // glArrayElement between glBegin and glEnd reads its element alone.
+        gl::begin(GL_TRIANGLES);
+        gl::array_element(3);
+        gl::array_element(1);
+        gl::array_element(2);
+        gl::end();
+        assert_eq!(gl::get_error(), GL_NO_ERROR);
+
+        // A NULL colour array reads as zeros: black.
+        gl::color_pointer(3, GL_FLOAT, 0, std::ptr::null());
+        gl::clear(GL_COLOR_BUFFER_BIT);
+        gl::draw_arrays(GL_TRIANGLES, 1, 3);
+        gl::finish();
+        assert_eq!(gl::get_error(), GL_NO_ERROR);
+        assert_eq!(&pixel(&buf)[..3], &[0, 0, 0]);
+        gl::begin(GL_POINTS);
+        gl::array_element(0);
+        gl::end();
+        assert_eq!(gl::get_error(), GL_NO_ERROR);
+        // NULL indices: refused, nothing read.
+        gl::draw_elements(GL_TRIANGLES, 3, GL_UNSIGNED_SHORT, std::ptr::null());
+        assert_eq!(gl::get_error(), GL_INVALID_OPERATION);
+        // NULL names: nothing called, no error.
+        gl::call_lists(3, GL_UNSIGNED_BYTE, std::ptr::null());
+        assert_eq!(gl::get_error(), GL_NO_ERROR);
+        // NULL first/count arrays of glMultiDrawArrays: GL_INVALID_VALUE.
+        gl::multi_draw_arrays(GL_TRIANGLES, std::ptr::null(), std::ptr::null(), 2);
+        assert_eq!(gl::get_error(), GL_INVALID_VALUE);
+        // Refused draws read nothing: a bad mode with a NULL array is GL_INVALID_ENUM.
+        gl::draw_arrays(0x1234, 0, 3);
+        assert_eq!(gl::get_error(), GL_INVALID_ENUM);
+        cm::glGetPointerv(0x1234, &mut p);
+        assert_eq!(gl::get_error(), GL_INVALID_ENUM);
+    }
+    OSMesaMakeCurrent(std::ptr::null_mut(), std::ptr::null_mut(), 0, 0, 0);
+    OSMesaDestroyContext(ctx);
+}
