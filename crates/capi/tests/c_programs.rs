@@ -4,7 +4,8 @@
 //!   `libOSMesa`; GLUT programs on freeglut under Xvfb, their frames taken by the
 //!   preloaded `tests/c/capture.c` at the points minigl's headless GLUT takes them);
 //! - **preloaded**: the same binary with `LD_PRELOAD=libminigl_c.so`, no display;
-//! - **linked**: built with minigl's own headers against `libminigl_c.so` alone.
+//! - **linked**: built with minigl's own headers against `libminigl_c.so` alone, and
+//!   again with the system's headers (both must match).
 //!
 //! Every frame of the two minigl runs is compared with the reference under the class
 //! the program's first line names (`/* minigl-test: KIND CLASS key=value… */`, classes
@@ -111,12 +112,20 @@ fn missing_features(p: &Program) -> Vec<&'static str> {
 }
 
 fn cc(p: &Program, out: &Path, minigl: bool) -> Result<(), String> {
+    cc_with(p, out, minigl, true)
+}
+
+/// Compiles `p`: against Mesa, or (`minigl`) linked with minigl alone, with minigl's
+/// headers (`own_headers`) or the system's.
+fn cc_with(p: &Program, out: &Path, minigl: bool, own_headers: bool) -> Result<(), String> {
     let mut cmd = Command::new("cc");
     cmd.arg("-O1").arg("-o").arg(out).arg(&p.path);
     cmd.arg("-I").arg(repo().join("examples/c"));
     if minigl {
         let lib = lib_dir();
-        cmd.arg("-I").arg(repo().join("crates/capi/include"));
+        if own_headers {
+            cmd.arg("-I").arg(repo().join("crates/capi/include"));
+        }
         cmd.arg(format!("-L{}", lib.display()));
         if p.system_glu {
             // libGLU first: its functions are the ones called, and its GL calls
@@ -416,6 +425,19 @@ fn run_program(p: &Program, work: &Path, xvfb: Option<&Xvfb>, capture: Option<&P
         Ok(()) => check(p, &reference, minigl_run(&minigl_bin, "linked", false)),
         Err(e) => Err(e),
     };
+    // Linked again, compiled with the system's headers (Mesa's GL/gl.h, GL/glu.h,
+    // freeglut's GL/glut.h): it must match as well.
+    let system_bin = dir.join("minigl-system-headers");
+    let system = cc_with(p, &system_bin, true, false).and_then(|()| {
+        check(
+            p,
+            &reference,
+            minigl_run(&system_bin, "system-headers", false),
+        )
+    });
+    if let (Ok(_), Err(e)) = (&outcome.linked, system) {
+        outcome.linked = Err(format!("with the system's headers: {e}"));
+    }
     outcome
 }
 
