@@ -6,10 +6,10 @@
 //! [`ClientMemory`] blocks. So this layer keeps the program's pointers ([`Pointers`]),
 //! gives minigl the array formats at once (with empty blocks: the state, its errors and
 //! its queries are minigl's), and at each draw copies from each enabled array exactly
-//! the elements the draw reads — `first` to `first + count - 1`, or the smallest to the
-//! largest index (and `glDrawRangeElements`' `start`/`end`) — sets the arrays again
-//! over those copies, and draws with the elements renumbered from the first copied one
-//! (the same vertices: GL's result does not depend on where the arrays start). The
+//! the elements the draw reads — `first` to `first + count - 1`, or the elements the
+//! indices name — and nothing else (not the bytes between strided elements), sets the
+//! arrays again over those copies, and draws with the elements renumbered in order
+//! (the same vertices: GL's result does not depend on where in memory they are). The
 //! calls go through the context's [`Gl`], so `MINIGL_TRACE` records every draw with
 //! the arrays it reads, and the stream replays on minigl and Mesa alike.
 //!
@@ -135,27 +135,35 @@ fn still_declared(bounds: (usize, usize)) -> bool {
     DECLARED.with(|d| d.borrow().contains(&bounds))
 }
 
-/// A copy of `len` bytes at `offset` past `p` (shorter, or empty, where declared memory
-/// ends or was withdrawn).
-fn copy(p: Pointer, offset: usize, len: usize) -> ClientMemory {
+/// Copies into `dst` the bytes at `offset` past `p`; returns how many it copied (fewer
+/// where declared memory ends, none where it was withdrawn).
+fn read_into(p: Pointer, offset: usize, dst: &mut [u8]) -> usize {
     let Some(addr) = p.addr.checked_add(offset) else {
-        return ClientMemory::default();
+        return 0;
     };
     let n = match p.bounds {
         Some(b) if !still_declared(b) => 0,
         Some((s, _)) if addr < s => 0,
-        Some((s, n)) => len.min((s + n).saturating_sub(addr)),
-        None => len,
+        Some((s, n)) => dst.len().min((s + n).saturating_sub(addr)),
+        None => dst.len(),
     };
-    if n == 0 {
-        return ClientMemory::default();
+    if n > 0 {
+        // SAFETY: GL's contract for the entry point being served: the application's
+        // pointer holds every element the draw reads, and `addr..addr + n` is exactly
+        // the bytes of one of them (or of the indices or names the call reads), computed
+        // from the element's number, the array's stride and element size; memory
+        // declared by a Rust caller is cut at its end.
+        let bytes = unsafe { std::slice::from_raw_parts(addr as *const u8, n) };
+        dst[..n].copy_from_slice(bytes);
     }
-    // SAFETY: GL's contract for the entry point being served: the application's pointer
-    // holds every element the draw reads, and `addr..addr + n` is exactly those bytes
-    // (computed from the draw's elements, the array's stride and element size); memory
-    // declared by a Rust caller is cut at its end.
-    let bytes = unsafe { std::slice::from_raw_parts(addr as *const u8, n) };
-    ClientMemory::from_bytes(bytes)
+    n
+}
+
+/// A copy of `len` bytes at `offset` past `p` (shorter where declared memory ends).
+fn copy(p: Pointer, offset: usize, len: usize) -> ClientMemory {
+    let mut v = vec![0; len];
+    let n = read_into(p, offset, &mut v);
+    ClientMemory::from_bytes(&v[..n])
 }
 
 /// Most draws one `glMultiDraw*` call makes here; more is `GL_OUT_OF_MEMORY`.
@@ -186,10 +194,16 @@ fn index_size(ty: GLenum) -> Option<usize> {
     }
 }
 
-/// Sets every enabled array of the current context over a copy of its elements
-/// `lo..=hi`, so that element `lo` is the copy's element 0. `Err` with the error when a
-/// copy would be too large.
-fn set_arrays(cc: &mut CContext, lo: usize, hi: usize) -> Result<(), GlError> {
+/// Most elements one draw reads (minigl's limit for one draw: more is
+/// `GL_OUT_OF_MEMORY` there too).
+pub const MAX_DRAW_ELEMENTS: usize = 1 << 24;
+
+/// Sets every enabled array of the current context over a block holding exactly its
+/// elements `elems` (distinct, ascending): element `elems[k]` is the block's element
+/// `k`, at `k` strides (the bytes between elements, which GL does not read, are zeros;
+/// the array keeps its stride). A NULL array reads as zeros, as in Mesa. `Err` with
+/// `GL_OUT_OF_MEMORY` when a block would be too large.
+fn set_arrays(cc: &mut CContext, elems: &[usize]) -> Result<(), GlError> {
     let backend = cc.backend.as_mut().expect("checked by the caller");
     let arrays = backend.context().client_arrays().clone();
     let list = [
@@ -201,23 +215,33 @@ fn set_arrays(cc: &mut CContext, lo: usize, hi: usize) -> Result<(), GlError> {
     ];
     let mut blocks = Vec::new();
     for (k, a) in list.iter().enumerate() {
-        if !a.enabled {
+        if !a.enabled || elems.is_empty() {
             continue;
         }
-        let step = a.step();
-        let len = (hi - lo)
+        let (step, size) = (a.step(), a.element_size());
+        let len = (elems.len() - 1)
             .checked_mul(step)
-            .and_then(|b| b.checked_add(a.element_size()))
+            .and_then(|b| b.checked_add(size))
             .filter(|&b| b <= MAX_COPY_BYTES)
             .ok_or(GlError::OutOfMemory)?;
-        let from = lo.checked_mul(step).ok_or(GlError::OutOfMemory)?;
+        let mut bytes = vec![0u8; len];
         let p = cc.pointers.arrays[k];
-        let block = if p.addr == 0 {
-            // Mesa reads a NULL array as zeros.
-            ClientMemory::from_bytes(&vec![0; len])
-        } else {
-            copy(p, from, len)
-        };
+        if p.addr != 0 {
+            for (j, &e) in elems.iter().enumerate() {
+                let at = j * step;
+                let got = match e.checked_mul(step) {
+                    Some(from) => read_into(p, from, &mut bytes[at..at + size]),
+                    None => 0,
+                };
+                if got < size {
+                    // Declared memory ended: the block ends before this element, and
+                    // minigl refuses the draw.
+                    bytes.truncate(at + got);
+                    break;
+                }
+            }
+        }
+        let block = ClientMemory::from_bytes(&bytes);
         blocks.push((ARRAYS[k], a.size, a.ty, a.stride, block));
     }
     let gl = cc.backend.as_mut().expect("checked").gl();
@@ -434,8 +458,11 @@ fn draw_arrays_on(cc: &mut CContext, mode: GLenum, first: GLint, count: GLsizei)
         gl(cc).draw_arrays(mode, first, count);
         return;
     }
-    let (lo, hi) = (first as usize, first as usize + count as usize - 1);
-    match set_arrays(cc, lo, hi) {
+    if count as usize > MAX_DRAW_ELEMENTS {
+        return report(cc, GlError::OutOfMemory);
+    }
+    let elems: Vec<usize> = (first as usize..first as usize + count as usize).collect();
+    match set_arrays(cc, &elems) {
         Ok(()) => gl(cc).draw_arrays(mode, 0, count),
         Err(e) => report(cc, e),
     }
@@ -494,9 +521,13 @@ fn indices_of(count: GLsizei, ty: GLenum, ptr: *const c_void) -> Option<(ClientM
     Some((block, values))
 }
 
-/// `values` minus `lo`, laid out as indices of type `ty`.
-fn rebased(values: &[u32], lo: u32, ty: GLenum) -> ClientMemory {
-    let v = values.iter().map(|&i| i - lo);
+/// Each of `values` as its position in `elems`, laid out as indices of type `ty`.
+fn renumbered(values: &[u32], elems: &[usize], ty: GLenum) -> ClientMemory {
+    let v = values.iter().map(|&i| {
+        elems
+            .binary_search(&(i as usize))
+            .expect("every index is an element") as u32
+    });
     match ty {
         GL_UNSIGNED_BYTE => ClientMemory::from_slice(&v.map(|i| i as u8).collect::<Vec<_>>()),
         GL_UNSIGNED_SHORT => ClientMemory::from_slice(&v.map(|i| i as u16).collect::<Vec<_>>()),
@@ -528,30 +559,22 @@ fn draw_elements_on(
     if values.len() < count as usize {
         return pass(cc, &block); // declared memory ended: minigl refuses it
     }
-    let mut lo = *values.iter().min().expect("count > 0");
-    let mut hi = *values.iter().max().expect("count > 0");
-    if let Some((s, e)) = range {
-        // GL may read the arrays from `start` to `end` (clamped as minigl clamps it).
-        let e = match ty {
-            GL_UNSIGNED_BYTE => e.min(0xFF),
-            GL_UNSIGNED_SHORT => e.min(0xFFFF),
-            _ => e,
-        };
-        lo = lo.min(s);
-        hi = hi.max(e);
+    if count as usize > MAX_DRAW_ELEMENTS {
+        return report(cc, GlError::OutOfMemory);
     }
-    if let Err(e) = set_arrays(cc, lo as usize, hi as usize) {
+    // The elements the indices name, each once (for glDrawRangeElements GL may read
+    // `start` to `end`, but needs no more than the indexed elements).
+    let mut elems: Vec<usize> = values.iter().map(|&i| i as usize).collect();
+    elems.sort_unstable();
+    elems.dedup();
+    if let Err(e) = set_arrays(cc, &elems) {
         return report(cc, e);
     }
-    let idx = rebased(&values, lo, ty);
+    let idx = renumbered(&values, &elems, ty);
     match range {
-        Some((s, e)) => {
-            let e = match ty {
-                GL_UNSIGNED_BYTE => e.min(0xFF),
-                GL_UNSIGNED_SHORT => e.min(0xFFFF),
-                _ => e,
-            };
-            gl(cc).draw_range_elements(mode, s - lo, e - lo, count, ty, &idx)
+        Some(_) => {
+            let last = (elems.len() - 1) as u32;
+            gl(cc).draw_range_elements(mode, 0, last, count, ty, &idx)
         }
         None => gl(cc).draw_elements(mode, count, ty, &idx),
     }

@@ -117,29 +117,31 @@ mod guard_page {
         fn munmap(addr: *mut c_void, len: usize) -> i32;
     }
 
+    /// `pages` new pages, those of `none` made inaccessible.
+    fn map(pages: usize, none: std::ops::Range<usize>) -> *mut u8 {
+        // SAFETY: an anonymous private mapping; `mprotect` only changes pages of it.
+        unsafe {
+            let p = mmap(
+                std::ptr::null_mut(),
+                pages * PAGE,
+                PROT_READ_WRITE,
+                MAP_PRIVATE_ANONYMOUS,
+                -1,
+                0,
+            );
+            assert_ne!(p as isize, -1, "mmap");
+            let at = p.cast::<u8>().add(none.start * PAGE).cast();
+            assert_eq!(mprotect(at, none.len() * PAGE, PROT_NONE), 0);
+            p.cast()
+        }
+    }
+
     /// A readable page followed by an inaccessible one.
     pub struct Guarded(*mut u8);
 
     impl Guarded {
         pub fn new() -> Guarded {
-            // SAFETY: an anonymous private mapping of two pages; the second is made
-            // inaccessible. Both calls only change this process's own new mapping.
-            unsafe {
-                let p = mmap(
-                    std::ptr::null_mut(),
-                    2 * PAGE,
-                    PROT_READ_WRITE,
-                    MAP_PRIVATE_ANONYMOUS,
-                    -1,
-                    0,
-                );
-                assert_ne!(p as isize, -1, "mmap");
-                assert_eq!(
-                    mprotect(p.cast::<u8>().add(PAGE).cast(), PAGE, PROT_NONE),
-                    0
-                );
-                Guarded(p.cast())
-            }
+            Guarded(map(2, 1..2))
         }
 
         /// Copies `bytes` so that they end exactly where the inaccessible page starts.
@@ -154,6 +156,16 @@ mod guard_page {
         }
     }
 
+    /// Five pages, of which only the first and the last are accessible: with a stride of
+    /// two pages, elements 0 and 2 of an array are readable and element 1 is not (never
+    /// unmapped: a test's few pages).
+    pub fn sparse() -> *mut u8 {
+        map(5, 1..4)
+    }
+
+    /// Bytes between the elements of [`sparse`]'s array.
+    pub const SPARSE_STRIDE: i32 = 2 * PAGE as i32;
+
     impl Drop for Guarded {
         fn drop(&mut self) {
             // SAFETY: unmaps the mapping made in `new`.
@@ -162,6 +174,17 @@ mod guard_page {
             }
         }
     }
+}
+
+/// A new OSMesa context without depth, current over `buf` (`side` × `side` RGBA).
+fn make_current(buf: &mut [u8], side: i32) -> OSMesaContext {
+    let ctx = OSMesaCreateContextExt(minigl_c::buffer::OSMESA_RGBA, 0, 0, 0, std::ptr::null_mut());
+    let t = minigl::gl::GL_UNSIGNED_BYTE;
+    assert_eq!(
+        OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), t, side, side),
+        1
+    );
+    ctx
 }
 
 fn floats(v: &[f32]) -> Vec<u8> {
@@ -177,11 +200,7 @@ fn draws_read_exactly_their_elements_and_null_pointers_are_safe() {
     use minigl_c::client_memory as cm;
     use minigl_c::gl_exports as gl;
     let mut buf = vec![0u8; 16 * 16 * 4];
-    let ctx = OSMesaCreateContextExt(minigl_c::buffer::OSMESA_RGBA, 0, 0, 0, std::ptr::null_mut());
-    assert_eq!(
-        OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 16, 16),
-        1
-    );
+    let ctx = make_current(&mut buf, 16);
     let page_v = guard_page::Guarded::new();
     let page_c = guard_page::Guarded::new();
     let page_i = guard_page::Guarded::new();
@@ -257,6 +276,50 @@ fn draws_read_exactly_their_elements_and_null_pointers_are_safe() {
         cm::glGetPointerv(0x1234, &mut p);
         assert_eq!(gl::get_error(), GL_INVALID_ENUM);
     }
+    OSMesaMakeCurrent(std::ptr::null_mut(), std::ptr::null_mut(), 0, 0, 0);
+    OSMesaDestroyContext(ctx);
+}
+
+/// A draw reads the elements its indices name and nothing between them: with elements
+/// two pages apart and the page of element 1 inaccessible, `glDrawElements` of elements
+/// 0 and 2 (and `glArrayElement` of each) draws without touching element 1.
+#[test]
+fn indexed_draws_read_only_the_named_elements() {
+    use minigl::gl::*;
+    use minigl_c::gl_exports as gl;
+    let mut buf = vec![0u8; 8 * 8 * 4];
+    let ctx = make_current(&mut buf, 8);
+    let base = guard_page::sparse();
+    let stride = guard_page::SPARSE_STRIDE as usize;
+    // SAFETY: elements 0 and 2 lie in the accessible pages, 8 bytes each.
+    unsafe {
+        std::ptr::copy_nonoverlapping(floats(&[0.1, 0.1]).as_ptr(), base, 8);
+        std::ptr::copy_nonoverlapping(floats(&[-0.6, -0.6]).as_ptr(), base.add(2 * stride), 8);
+    }
+    let idx = [0u8, 2];
+    // SAFETY: the array's named elements and the indices are valid.
+    unsafe {
+        gl::enable_client_state(GL_VERTEX_ARRAY);
+        gl::vertex_pointer(2, GL_FLOAT, guard_page::SPARSE_STRIDE, base.cast());
+        gl::draw_elements(GL_POINTS, 2, GL_UNSIGNED_BYTE, idx.as_ptr().cast());
+        gl::draw_range_elements(GL_POINTS, 0, 2, 2, GL_UNSIGNED_BYTE, idx.as_ptr().cast());
+        gl::begin(GL_POINTS);
+        gl::array_element(0);
+        gl::array_element(2);
+        gl::end();
+        gl::finish();
+        assert_eq!(gl::get_error(), GL_NO_ERROR);
+        let mut stride_now = [0];
+        gl::get_integerv(GL_VERTEX_ARRAY_STRIDE, stride_now.as_mut_ptr());
+        assert_eq!(
+            stride_now[0],
+            guard_page::SPARSE_STRIDE,
+            "the stride is the program's"
+        );
+    }
+    // Two points drawn: at (4, 4) and (1, 1) of the 8x8 buffer.
+    let lit = |x: usize, y: usize| buf[(y * 8 + x) * 4] != 0;
+    assert!(lit(4, 4) && lit(1, 1), "both named elements drawn");
     OSMesaMakeCurrent(std::ptr::null_mut(), std::ptr::null_mut(), 0, 0, 0);
     OSMesaDestroyContext(ctx);
 }
