@@ -23,3 +23,4 @@ pub mod embedded;
 pub mod fuzz;
 pub mod report;
 pub mod run;
+pub mod spec_answer;

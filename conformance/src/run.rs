@@ -51,7 +51,9 @@ pub fn render_minigl(stream: &Stream) -> Result<Rendered, String> {
     })
 }
 
-/// Replays `stream` on a new Mesa context of the given backend and driver.
+/// Replays `stream` on a new Mesa context of the given backend and driver, rewritten
+/// where Mesa departs from the spec ([`crate::spec_answer`]) so that the render is the
+/// spec's answer.
 pub fn render_mesa(
     stream: &Stream,
     backend: Backend,
@@ -63,7 +65,7 @@ pub fn render_mesa(
         stream.width,
         stream.height,
     ))?;
-    let queries = glt::replay(stream, &mut ctx);
+    let queries = glt::replay(&crate::spec_answer::for_mesa(stream), &mut ctx);
     let rgba = ctx.read_color();
     ctx.status()?;
     Ok(Rendered {

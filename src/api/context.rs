@@ -141,10 +141,6 @@ pub struct Context {
     /// nothing is written (GL 1.5 section 4.1.5), as for an OSMesa or GLUT window made
     /// without depth bits.
     pub(crate) has_depth: bool,
-    /// A colour call since the last state change: Mesa's vertices then carry a colour
-    /// attribute, which decides whether flat shading leaves llvmpipe a constant
-    /// fragment input (`primitive::Path`).
-    pub(crate) color_in_batch: bool,
 }
 
 impl Context {
@@ -174,7 +170,6 @@ impl Context {
             profile: crate::profile::Profile::Exact,
             threads: 1,
             has_depth: true,
-            color_in_batch: false,
         })
     }
 
@@ -299,9 +294,6 @@ impl Context {
     /// Marks derived per-vertex state stale after a state change.
     pub(crate) fn invalidate(&mut self) {
         self.vertex_setup = None;
-        // A state change ends Mesa's batch of vertices (`vbo_exec_FlushVertices`
-        // resets its vertex format).
-        self.color_in_batch = false;
     }
 
     pub(crate) fn begin_impl(&mut self, mode: GLenum) {

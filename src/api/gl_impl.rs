@@ -34,7 +34,6 @@ impl Context {
     pub(crate) fn color_attr(&mut self, c: [f32; 4], size: u32) {
         self.note_attr(Attr::Color as usize, size);
         self.state.color = c;
-        self.color_in_batch = true;
         if self.state.lighting.color_material {
             self.apply_color_material(false);
         }
@@ -329,13 +328,16 @@ impl Exec for Context {
         self.color_impl([r, g, b, a]);
     }
     fn color3d(&mut self, r: f64, g: f64, b: f64) {
-        self.color3_impl([r as f32, g as f32, b as f32]);
+        // Mesa stores every glColor3 but glColor3f(v) as four components (ATTR4F with
+        // alpha 1, `vbo_attrib_tmp.h`): a vertex-format size that decides its cuts.
+        self.color_impl([r as f32, g as f32, b as f32, 1.0]);
     }
     fn color4d(&mut self, r: f64, g: f64, b: f64, a: f64) {
         self.color_impl([r as f32, g as f32, b as f32, a as f32]);
     }
     fn color3ub(&mut self, r: u8, g: u8, b: u8) {
-        self.color3_impl([ubyte_to_float(r), ubyte_to_float(g), ubyte_to_float(b)]);
+        // Four components, as `color3d`.
+        self.color_impl([ubyte_to_float(r), ubyte_to_float(g), ubyte_to_float(b), 1.0]);
     }
     fn color4ub(&mut self, r: u8, g: u8, b: u8, a: u8) {
         self.color_impl([

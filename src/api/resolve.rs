@@ -125,9 +125,12 @@ impl Context {
             shading,
             two_side: lit && st.lighting.two_side,
             // The colour varies per vertex when lighting computes it or the vertices carry
-            // a colour attribute; otherwise Mesa's linker folds the uniform colour into
-            // the fragment shader, which then has no flat input.
-            flat_inputs: shading == Shading::Flat && (lit || self.color_in_batch),
+            // a colour attribute (Mesa's vertex format holds the colour: a glColor since
+            // the last flush that `glBegin` did not set apart as an attribute given
+            // outside Begin/End, `Immediate::begin`); otherwise Mesa's linker folds the
+            // uniform colour into the fragment shader, which then has no flat input.
+            flat_inputs: shading == Shading::Flat
+                && (lit || self.imm.in_format(super::immediate::Attr::Color as usize)),
             // Neither smooth points and lines nor stipples are modelled yet.
             pipeline_features: false,
             polygon_stipple: false,

@@ -4,8 +4,9 @@
 //! The choices are monomorphized: [`DepthTest`] and [`Blend`] implementations are
 //! zero-sized types picked once per draw, so the per-pixel loop does not branch on GL
 //! state. Blending works on 8-bit values as llvmpipe does for RGBA8 targets
-//! (`x * y / 255` rounded), which GL 1.5 section 4.1.7 permits ("blending computations
-//! are treated as if carried out in floating point"; the result is rounded to 8 bits).
+//! (`x * y / 255` in llvmpipe's integer approximation, [`mul_norm`]), which GL 1.5
+//! section 4.1.7 permits ("blending computations are treated as if carried out in
+//! floating point"; the result is rounded to 8 bits).
 
 use crate::framebuffer::DEPTH_MAX;
 use crate::gl::*;
@@ -98,11 +99,13 @@ pub fn pack_color(c: [f32; 4]) -> u32 {
         | color_to_unorm8(c[3]) << 24
 }
 
-/// `a * b / 255` rounded, exact for all 8-bit inputs.
+/// `a * b / 255` as llvmpipe's 8-bit blend computes it (gallivm's `lp_build_mul_norm`:
+/// `(ab + (ab >> 8) + 128) >> 8`). It is the rounded quotient for all but 24 of the
+/// 65,536 pairs, where it is one lower (173 × 241 / 255 = 163.50 gives 163).
 #[inline(always)]
 fn mul_norm(a: u32, b: u32) -> u32 {
-    let t = a * b + 128;
-    (t + (t >> 8)) >> 8
+    let ab = a * b;
+    (ab + (ab >> 8) + 128) >> 8
 }
 
 /// A blend factor of GL 1.1 (GL 1.5 Table 4.1), resolved per draw.
@@ -231,13 +234,22 @@ mod tests {
     use super::*;
 
     #[test]
-    fn mul_norm_is_exactly_rounded() {
+    fn mul_norm_is_rounded_but_for_llvmpipes_24_pairs() {
+        let mut low = Vec::new();
         for a in 0..256u32 {
             for b in 0..256u32 {
                 let exact = ((a * b) as f64 / 255.0).round() as u32;
-                assert_eq!(mul_norm(a, b), exact, "{a} {b}");
+                let m = mul_norm(a, b);
+                if m != exact {
+                    assert_eq!(m + 1, exact, "{a} {b}");
+                    low.push((a, b));
+                }
             }
         }
+        assert_eq!(low.len(), 24);
+        assert!(low.contains(&(173, 241)) && low.contains(&(241, 173)));
+        // One and zero are exact, so GL_ONE/GL_ZERO blending copies.
+        assert!((0..256).all(|a| mul_norm(a, 255) == a && mul_norm(a, 0) == 0));
     }
 
     #[test]

@@ -14,9 +14,25 @@ use crate::api::state::{LightingState, MaterialState, SpecularVector};
 
 type V3 = [f32; 3];
 
+/// `a·b` summed left to right, as Mesa computes state on the CPU (`NORMALIZE_3FV`).
 #[inline]
 fn dot(a: V3, b: V3) -> f32 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// `a·b` as the vertex program's `DP3` runs on llvmpipe: NIR lowers it to products
+/// summed from the last component, `(z·z' + y·y') + x·x'`.
+#[inline]
+pub fn dp3(a: V3, b: V3) -> f32 {
+    (a[2] * b[2] + a[1] * b[1]) + a[0] * b[0]
+}
+
+/// `v / |v|` as the vertex program normalizes: `v · (1 / sqrt(v·v))` with the `DP3`
+/// above (`RSQ` is a true square root and division on llvmpipe).
+#[inline]
+fn dp3_normalize(v: V3) -> V3 {
+    let r = 1.0 / dp3(v, v).sqrt();
+    [v[0] * r, v[1] * r, v[2] * r]
 }
 
 /// `v / |v|`, and the zero vector for a zero-length (or non-finite) input, so that a
@@ -43,6 +59,8 @@ pub fn normalize(v: V3) -> V3 {
 
 /// `x^y` as the fixed-function `LIT`/`POW` path computes it: exponent clamped to
 /// [-128, 128], `0^0 = 1`, and never NaN for the non-negative bases lighting uses.
+/// (The lighting itself uses [`lp_pow`], llvmpipe's arithmetic; this is the exact
+/// value, for callers that want it.)
 #[inline]
 pub fn lit_pow(x: f32, y: f32) -> f32 {
     let y = y.clamp(-128.0, 128.0);
@@ -55,15 +73,109 @@ pub fn lit_pow(x: f32, y: f32) -> f32 {
     x.powf(y)
 }
 
+/// llvmpipe's `pow`: `exp2(log2(x) * y)`, each a polynomial (gallivm's
+/// `lp_build_pow`), and 0 whenever `x` is 0 (so `0^0 = 0`, a value GL 1.5 section
+/// 2.14.1 leaves open). Spot and specular exponents go through it, so a lit colour
+/// matches Mesa's to the bit rather than to a few units.
+#[inline]
+pub fn lp_pow(x: f32, y: f32) -> f32 {
+    if x == 0.0 {
+        return 0.0;
+    }
+    lp_exp2(lp_log2(x) * y)
+}
+
+/// Evaluates a polynomial as gallivm does: even and odd coefficients apart in `x²`,
+/// each step a fused multiply-add, coefficients rounded to `f32`.
+#[inline]
+fn lp_polynomial(x: f32, coeffs: &[f64]) -> f32 {
+    let x2 = x * x;
+    let (mut even, mut odd): (Option<f32>, Option<f32>) = (None, None);
+    for (i, c) in coeffs.iter().enumerate().rev() {
+        let c = *c as f32;
+        let slot = if i % 2 == 0 { &mut even } else { &mut odd };
+        *slot = Some(match *slot {
+            Some(v) => x2.mul_add(v, c),
+            None => c,
+        });
+    }
+    match (odd, even) {
+        (Some(o), Some(e)) => o.mul_add(x, e),
+        (None, Some(e)) => e,
+        _ => 0.0,
+    }
+}
+
+/// gallivm's minimax fit of `2^x` on [0, 1) (`EXP_POLY_DEGREE` 5), digits as gallivm
+/// writes them (each is rounded to `f32` on use, as gallivm rounds them).
+#[allow(clippy::excessive_precision)]
+const LP_EXP2_POLY: [f64; 6] = [
+    1.0,
+    0.693153073200168932794,
+    0.240153617044375388211,
+    0.0558263180532956664775,
+    0.00898934009049466391101,
+    0.00187757667519147912699,
+];
+
+/// gallivm's minimax fit of `log2((1 + √x) / (1 - √x)) / √x` on [0, 1/9)
+/// (`LOG_POLY_DEGREE` 4), digits as gallivm writes them.
+#[allow(clippy::excessive_precision)]
+const LP_LOG2_POLY: [f64; 5] = [
+    2.88539009343309178325,
+    0.961791550404184197881,
+    0.577440339438736392009,
+    0.403343858251329912514,
+    0.406718052498846252698,
+];
+
+/// gallivm's `lp_build_exp2`: `2^floor(x)` from the exponent bits times the polynomial
+/// of the fraction, `x` clamped to [-126.99999, 128].
+#[inline]
+fn lp_exp2(x: f32) -> f32 {
+    let x = if x.is_nan() {
+        x
+    } else {
+        x.min(128.0).max(-126.99999f64 as f32)
+    };
+    let ipart = x.floor();
+    let fpart = x - ipart;
+    let exp = f32::from_bits(((ipart as i32 + 127) as u32) << 23);
+    exp * lp_polynomial(fpart, &LP_EXP2_POLY)
+}
+
+/// gallivm's `lp_build_log2_safe`: exponent plus `y·P(y²)` with `y = (m - 1)/(m + 1)`
+/// for the mantissa `m` in [1, 2); NaN below 0, -inf at 0, inf at inf.
+#[inline]
+fn lp_log2(x: f32) -> f32 {
+    if x < 0.0 {
+        return f32::NAN;
+    }
+    if x == 0.0 {
+        return f32::NEG_INFINITY;
+    }
+    if x >= f32::INFINITY {
+        return f32::INFINITY;
+    }
+    let bits = x.to_bits();
+    let logexp = (((bits & 0x7f80_0000) >> 23) as i32 - 127) as f32;
+    let mant = f32::from_bits((bits & 0x007f_ffff) | 0x3f80_0000);
+    let y = (mant - 1.0) / (mant + 1.0);
+    let z = y * y;
+    y.mul_add(lp_polynomial(z, &LP_LOG2_POLY), logexp)
+}
+
 /// One enabled light, with everything that does not depend on the vertex precomputed.
 #[derive(Clone, Copy, Debug)]
 struct ActiveLight {
     /// Eye-space position (w = 1) or, for directional lights, the unit direction toward the light.
     position: V3,
     positional: bool,
-    /// Unit spot direction, when the cutoff is not 180.
+    /// Unit spot direction, cosine of the cutoff and exponent, when the cutoff is not 180.
     spot: Option<(V3, f32, f32)>,
     attenuation: [f32; 3],
+    /// The attenuation is not the default (1, 0, 0): Mesa then evaluates it.
+    attenuated: bool,
     /// Half vector for a directional light and a non-local viewer (constant).
     half_inf: V3,
     /// light.ambient * material.ambient, per face.
@@ -85,6 +197,14 @@ pub struct LightSetup {
     shininess: [f32; 2],
     local_viewer: bool,
     reflection: bool,
+    /// Mesa's shortcut for zero shininess applies: every shininess in use is 0 and no
+    /// enabled light has a spot cone or attenuation, so the specular factor is 1 for a
+    /// point facing the light without `(n·ĥ)^0` (which is 0 for `n·ĥ = 0` on the
+    /// general path, see [`lp_pow`]). With an attenuated light Mesa's shortcut departs
+    /// from GL 1.5 equation 2.5 (it raises `n·VP` to the power `n·VP`); minigl takes
+    /// the general path there, which is the specification's answer (the conformance
+    /// harness has Mesa render that answer, `spec_answer.rs`).
+    degenerate: bool,
 }
 
 /// The result of lighting one point: primary and secondary (separate specular) colours.
@@ -107,8 +227,9 @@ impl LightSetup {
         for l in state.lights.iter().filter(|l| l.enabled) {
             let positional = l.position[3] != 0.0;
             let position = if positional {
-                let w = l.position[3];
-                [l.position[0] / w, l.position[1] / w, l.position[2] / w]
+                // Mesa divides by w as a multiplication by its reciprocal (light.c).
+                let w = 1.0 / l.position[3];
+                [l.position[0] * w, l.position[1] * w, l.position[2] * w]
             } else {
                 normalize([l.position[0], l.position[1], l.position[2]])
             };
@@ -122,6 +243,7 @@ impl LightSetup {
                 positional,
                 spot,
                 attenuation: l.attenuation,
+                attenuated: l.attenuation != [1.0, 0.0, 0.0],
                 half_inf,
                 ambient: [
                     mul3(l.ambient, material[0].ambient),
@@ -145,7 +267,11 @@ impl LightSetup {
                 m.emission[2] + a[2],
             ]
         };
+        let shininess_zero =
+            material[0].shininess == 0.0 && (!state.two_side || material[1].shininess == 0.0);
+        let attenuated = lights.iter().any(|l| l.spot.is_some() || l.attenuated);
         LightSetup {
+            degenerate: shininess_zero && !attenuated,
             lights,
             scene: [scene(&material[0]), scene(&material[1])],
             alpha: [material[0].diffuse[3], material[1].diffuse[3]],
@@ -159,85 +285,116 @@ impl LightSetup {
     /// `face` 0 (front) or 1 (back; pass the negated normal). `separate` keeps the
     /// specular term apart (`GL_SEPARATE_SPECULAR_COLOR`).
     pub fn shade(&self, eye: [f32; 4], normal: V3, face: usize, separate: bool) -> Lit {
-        let mut diffuse_sum = self.scene[face];
-        let mut spec_sum = [0.0f32; 3];
+        // The operations, their order and their rounding follow Mesa's fixed-function
+        // vertex program (`ffvertex_prog.c`, `build_lighting`) as llvmpipe runs it:
+        // `MAD` is a product then a sum (no fusing), `DP3` is [`dp3`], `RSQ` and `RCP`
+        // are exact, `POW` is [`lp_pow`].
+        let mut col0 = self.scene[face];
+        let mut col1 = [0.0f32; 3];
         let eye3 = [eye[0], eye[1], eye[2]];
-        let view = if self.local_viewer {
-            normalize([-eye3[0], -eye3[1], -eye3[2]])
+        let eye_hat = if self.local_viewer {
+            dp3_normalize(eye3)
         } else {
-            [0.0, 0.0, 1.0]
+            [0.0; 3]
         };
+        let shininess = self.shininess[face].clamp(-128.0, 128.0);
         for l in &self.lights {
-            let (vp, mut att) = if l.positional {
+            let (vp, inv_dist) = if l.positional {
                 let d = [
                     l.position[0] - eye3[0],
                     l.position[1] - eye3[1],
                     l.position[2] - eye3[2],
                 ];
-                let dist = dot(d, d).sqrt();
-                let a = l.attenuation;
-                let denom = a[0] + a[1] * dist + a[2] * dist * dist;
-                (normalize(d), if denom > 0.0 { 1.0 / denom } else { 0.0 })
+                let r = 1.0 / dp3(d, d).sqrt();
+                ([d[0] * r, d[1] * r, d[2] * r], Some(r))
             } else {
-                (l.position, 1.0)
+                (l.position, None)
             };
-            if let Some((dir, cos_cutoff, exponent)) = l.spot {
-                let s = -dot(vp, dir);
-                att *= if s > cos_cutoff {
-                    lit_pow(s, exponent)
-                } else {
-                    0.0
-                };
+            // Spot: (cos < s) * |s|^exponent, s = -VP·ŝ.
+            let mut att = l.spot.map(|(dir, cos_cutoff, exponent)| {
+                let s = dp3([-vp[0], -vp[1], -vp[2]], dir);
+                let inside = if cos_cutoff < s { 1.0 } else { 0.0 };
+                inside * lp_pow(s.abs(), exponent)
+            });
+            // Distance: 1 / (k0·(r·d) + k1·d + k2·d²), d = 1/r, r = 1/|VP|.
+            if let (true, Some(r)) = (l.attenuated, inv_dist) {
+                let d = 1.0 / r;
+                let denom = dp3(l.attenuation, [r * d, d, d * d]);
+                let da = if denom > 0.0 { 1.0 / denom } else { 0.0 };
+                att = Some(match att {
+                    Some(spot) => da * spot,
+                    None => da,
+                });
             }
-            let n_dot_l = dot(normal, vp);
-            let diffuse = n_dot_l.max(0.0);
-            let spec = if n_dot_l > 0.0 {
-                let s = if self.reflection {
+            // For the back face (a negated normal) both dot products change sign, as
+            // Mesa's negated `dots` do.
+            let n_dot_l = dp3(normal, vp);
+            let (diffuse, spec) = if self.degenerate {
+                (n_dot_l.max(0.0), if 0.0 < n_dot_l { 1.0 } else { 0.0 })
+            } else {
+                let n_dot_h = if self.reflection {
                     let r = [
                         2.0 * n_dot_l * normal[0] - vp[0],
                         2.0 * n_dot_l * normal[1] - vp[1],
                         2.0 * n_dot_l * normal[2] - vp[2],
                     ];
-                    dot(r, view)
+                    let view = if self.local_viewer {
+                        [-eye_hat[0], -eye_hat[1], -eye_hat[2]]
+                    } else {
+                        [0.0, 0.0, 1.0]
+                    };
+                    dp3(r, view)
                 } else {
-                    let h = if self.local_viewer || l.positional {
-                        normalize([vp[0] + view[0], vp[1] + view[1], vp[2] + view[2]])
+                    let h = if self.local_viewer {
+                        dp3_normalize([vp[0] - eye_hat[0], vp[1] - eye_hat[1], vp[2] - eye_hat[2]])
+                    } else if l.positional {
+                        dp3_normalize([vp[0], vp[1], vp[2] + 1.0])
                     } else {
                         l.half_inf
                     };
-                    dot(normal, h)
+                    dp3(normal, h)
                 };
-                lit_pow(s.max(0.0), self.shininess[face])
-            } else {
-                0.0
+                // LIT: y = max(n·VP, 0), z = n·VP <= 0 ? 0 : max(n·ĥ, 0)^s.
+                let spec = if 0.0 >= n_dot_l {
+                    0.0
+                } else {
+                    lp_pow(n_dot_h.max(0.0), shininess)
+                };
+                (n_dot_l.max(0.0), spec)
+            };
+            let amb = l.ambient[face];
+            let dif = l.diffuse[face];
+            let spc = l.specular[face];
+            let (ka, kd, ks) = match att {
+                Some(a) => (Some(a), diffuse * a, spec * a),
+                None => (None, diffuse, spec),
             };
             for c in 0..3 {
-                diffuse_sum[c] += att * (l.ambient[face][c] + diffuse * l.diffuse[face][c]);
-                spec_sum[c] += att * spec * l.specular[face][c];
+                col0[c] = match ka {
+                    Some(a) => a * amb[c] + col0[c],
+                    None => amb[c] + col0[c],
+                };
+                col0[c] += kd * dif[c];
+                if separate {
+                    col1[c] += ks * spc[c];
+                } else {
+                    col0[c] += ks * spc[c];
+                }
             }
         }
         let clamp = |v: f32| if v >= 0.0 { v.min(1.0) } else { 0.0 };
-        let alpha = clamp(self.alpha[face]);
-        if separate {
-            Lit {
-                primary: [
-                    clamp(diffuse_sum[0]),
-                    clamp(diffuse_sum[1]),
-                    clamp(diffuse_sum[2]),
-                    alpha,
-                ],
-                secondary: [clamp(spec_sum[0]), clamp(spec_sum[1]), clamp(spec_sum[2])],
-            }
-        } else {
-            Lit {
-                primary: [
-                    clamp(diffuse_sum[0] + spec_sum[0]),
-                    clamp(diffuse_sum[1] + spec_sum[1]),
-                    clamp(diffuse_sum[2] + spec_sum[2]),
-                    alpha,
-                ],
-                secondary: [0.0; 3],
-            }
+        Lit {
+            primary: [
+                clamp(col0[0]),
+                clamp(col0[1]),
+                clamp(col0[2]),
+                clamp(self.alpha[face]),
+            ],
+            secondary: if separate {
+                [clamp(col1[0]), clamp(col1[1]), clamp(col1[2])]
+            } else {
+                [0.0; 3]
+            },
         }
     }
 }

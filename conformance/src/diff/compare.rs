@@ -1,10 +1,10 @@
 //! Rendering one stream through minigl and live Mesa, and comparing by class.
 
 use crate::compare::{compare, Class};
-use crate::run::{image_from_bottom_up, Rendered};
+use crate::run::Rendered;
 use image::RgbaImage;
 use minigl::glt;
-use minigl_mesa::{Backend, Driver, MesaContext, MesaOptions};
+use minigl_mesa::{Backend, Driver};
 
 /// What one comparison found.
 #[derive(Clone, Debug)]
@@ -41,26 +41,14 @@ pub fn render_minigl(stream: &glt::Stream) -> Result<Rendered, String> {
     crate::run::render_minigl(stream)
 }
 
-/// Renders `text` on Mesa `driver` through `backend`.
+/// Renders `stream` on Mesa `driver` through `backend` (as the spec answers where Mesa
+/// departs from it, [`crate::spec_answer`]).
 pub fn render_mesa(
     stream: &glt::Stream,
     backend: Backend,
     driver: Driver,
 ) -> Result<Rendered, String> {
-    let mut ctx = MesaContext::new(MesaOptions::new(
-        backend,
-        driver,
-        stream.width,
-        stream.height,
-    ))
-    .map_err(|e| format!("Mesa: {e}"))?;
-    let queries = glt::replay(stream, &mut ctx);
-    let rgba = ctx.read_color();
-    ctx.status().map_err(|e| format!("Mesa: {e}"))?;
-    Ok(Rendered {
-        image: image_from_bottom_up(stream.width, stream.height, &rgba),
-        queries,
-    })
+    crate::run::render_mesa(stream, backend, driver).map_err(|e| format!("Mesa: {e}"))
 }
 
 /// Background for coverage: the clear colour of the stream's first colour clear.
