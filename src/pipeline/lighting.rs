@@ -5,7 +5,15 @@
 //! - the specular term is included only when `N·L > 0` (GL 1.5 says `N·L != 0`);
 //! - the spot cutoff test is strict (`spot > cos(cutoff)`), and a spot cone also
 //!   attenuates directional lights (GL 1.5 defines it for positional lights only);
-//! - exponents are clamped to [-128, 128] as the `LIT` instruction does.
+//! - exponents are clamped to [-128, 128] as the `LIT` instruction does;
+//! - the arithmetic is the vertex program's on llvmpipe, operation by operation
+//!   ([`LightSetup::shade`]): [`dp3`]'s summation order, products and sums unfused,
+//!   exact square roots and reciprocals, and [`lp_pow`] (gallivm's polynomials, where
+//!   `0^0 = 0`, which GL leaves open) for spot and specular exponents;
+//! - with every shininess in use at 0 and no spot or attenuated light, Mesa's shortcut
+//!   (specular factor 1 facing the light) is taken. Under a spot or attenuated light
+//!   Mesa's shortcut departs from GL 1.5 equation 2.5; minigl takes the general path,
+//!   the specification's answer.
 //!
 //! State is resolved once per change into [`LightSetup`]; [`LightSetup::shade`] then runs
 //! per vertex (or per fragment for `GL_PHONG_WIN`).
@@ -55,22 +63,6 @@ pub fn normalize(v: V3) -> V3 {
     } else {
         [0.0; 3]
     }
-}
-
-/// `x^y` as the fixed-function `LIT`/`POW` path computes it: exponent clamped to
-/// [-128, 128], `0^0 = 1`, and never NaN for the non-negative bases lighting uses.
-/// (The lighting itself uses [`lp_pow`], llvmpipe's arithmetic; this is the exact
-/// value, for callers that want it.)
-#[inline]
-pub fn lit_pow(x: f32, y: f32) -> f32 {
-    let y = y.clamp(-128.0, 128.0);
-    if y == 0.0 {
-        return 1.0;
-    }
-    if x <= 0.0 {
-        return if y > 0.0 { 0.0 } else { f32::INFINITY };
-    }
-    x.powf(y)
 }
 
 /// llvmpipe's `pow`: `exp2(log2(x) * y)`, each a polynomial (gallivm's
@@ -508,9 +500,31 @@ mod tests {
         assert_eq!(normalize([0.0; 3]), [0.0; 3]);
         let n = normalize([1e30, 1e30, 0.0]);
         assert!((n[0] - std::f32::consts::FRAC_1_SQRT_2).abs() < 1e-6);
-        assert_eq!(lit_pow(0.0, 0.0), 1.0);
-        assert_eq!(lit_pow(0.0, 5.0), 0.0);
-        assert_eq!(lit_pow(0.5, 200.0), 0.5f32.powf(128.0));
+        assert_eq!(lp_pow(0.0, 0.0), 0.0);
+        assert_eq!(lp_pow(0.0, 5.0), 0.0);
+        assert!(!lp_pow(0.5, 128.0).is_nan());
+    }
+
+    #[test]
+    fn llvmpipe_pow_is_within_a_few_ulp_and_exact_where_gallivm_is() {
+        // x^0 = 1 and x^1 = x only approximately in general, but 2^k is exact: the
+        // exponent bits carry it and both polynomials give exactly 1 and 0 at 0.
+        assert_eq!(lp_pow(2.0, 3.0), 8.0);
+        assert_eq!(lp_pow(0.7, 0.0), 1.0);
+        for (x, y) in [(0.9f32, 20.0f32), (0.3, 5.0), (0.99, 128.0), (0.5, 1.5)] {
+            let want = (x as f64).powf(y as f64);
+            let got = lp_pow(x, y) as f64;
+            assert!(
+                (got - want).abs() <= want * 2e-5,
+                "{x}^{y}: {got} vs {want}"
+            );
+        }
+        // Not the correctly rounded value everywhere: the polynomials show.
+        let differs = (1..200).any(|i| {
+            let x = i as f32 / 200.0;
+            lp_pow(x, 20.0) != x.powf(20.0)
+        });
+        assert!(differs);
     }
 
     #[test]
