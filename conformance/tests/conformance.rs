@@ -63,6 +63,7 @@ fn the_corpus_is_large_and_every_area_is_present() {
         "queries",
         "cull",
         "functions",
+        "diff",
     ] {
         assert!(
             areas.get(area).is_some_and(|n| *n > 0),

@@ -25,8 +25,20 @@ mod state;
 /// The seed the committed corpus is generated with.
 pub const DEFAULT_SEED: u64 = 1;
 
-/// Cases (paths below `conformance/cases/` without `.glt`) written by hand, not generated.
-pub const HAND_WRITTEN: &[&str] = &[];
+/// Cases (paths below `conformance/cases/` without `.glt`) written by hand, not generated:
+/// `diff/` holds the streams `minigl diff` found and shrank, kept once the difference
+/// was resolved.
+pub const HAND_WRITTEN: &[&str] = &[
+    "diff/one-minus-dst-color-mul-norm",
+    "diff/attenuation-zero-shininess-color-material",
+    "diff/local-viewer-zero-power-zero",
+    "diff/point-attenuation-color-material-specular",
+    "diff/spot-exponent-llvmpipe-pow",
+    "diff/spot-fan-zero-shininess",
+    "diff/spot-zero-shininess-specular",
+    "diff/quads-color3ub-widens-format",
+    "diff/quads-flat-colour-before-begin",
+];
 
 /// One generated stream.
 #[derive(Clone, Debug, PartialEq)]
