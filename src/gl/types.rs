@@ -28,3 +28,7 @@ pub type GLclampf = f32;
 pub type GLdouble = f64;
 /// Double-precision float clamped to [0, 1].
 pub type GLclampd = f64;
+/// Signed integer the size of a pointer (buffer offsets, GL 1.5).
+pub type GLintptr = isize;
+/// Non-negative size the size of a pointer (buffer sizes, GL 1.5).
+pub type GLsizeiptr = isize;

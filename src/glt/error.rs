@@ -11,7 +11,8 @@ pub enum ParseErrorKind {
     Syntax,
     /// A function name that is neither modelled nor a known real GL function.
     UnknownFunction,
-    /// A real GL function outside the modelled subset (see [`UNMODELLED`](super::UNMODELLED)).
+    /// A real GL 1.x or GLU function outside the modelled subset (see
+    /// [`is_unmodelled`](super::is_unmodelled)).
     Unmodelled,
     /// A `GL_` name that is not a known enumerant, or a word where an enum was expected.
     UnknownEnum,

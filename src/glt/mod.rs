@@ -16,6 +16,7 @@ pub use parse::{parse, parse_file, DEFAULT_SIZE, MAX_READ_PIXELS, MAX_SIZE};
 pub use recorder::Recorder;
 pub use replay::{replay, replay_call, replay_minigl};
 pub use signature::{
-    get_count, pname_count, signature, Count, Elem, Param, Ret, Signature, SIGNATURES, UNMODELLED,
+    get_count, is_unmodelled, pname_count, signature, Count, Elem, Param, Ret, Signature,
+    GLU_FUNCTIONS, SIGNATURES,
 };
 pub use write::{write, write_call};

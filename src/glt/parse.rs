@@ -6,9 +6,9 @@
 use std::path::Path;
 
 use super::error::{ParseError, ParseErrorKind as K};
+use super::{is_unmodelled, SIGNATURES};
 use super::{pname_count, signature, Arg, Call, Count, Elem, Param, Signature, Stream};
-use super::{SIGNATURES, UNMODELLED};
-use crate::gl::{self, ENUM_NAMES};
+use crate::gl;
 
 /// Framebuffer width and height of a stream without `@size`.
 pub const DEFAULT_SIZE: u32 = 256;
@@ -613,7 +613,7 @@ impl<'a> LineParser<'a> {
             ));
         };
         let Some(sig) = signature(name) else {
-            if UNMODELLED.contains(&name) {
+            if is_unmodelled(name) {
                 return Err(self.err(
                     K::Unmodelled,
                     first.col,
@@ -998,7 +998,7 @@ impl<'a> LineParser<'a> {
                 match gl::enum_value(w) {
                     Some(v) => Num::Int(i128::from(v)),
                     None => {
-                        let near = suggest(w, ENUM_NAMES.iter().map(|(n, _)| *n));
+                        let near = suggest(w, gl::all_enums().map(|e| e.name));
                         return Err(self.err(
                             K::UnknownEnum,
                             col,
@@ -1010,8 +1010,8 @@ impl<'a> LineParser<'a> {
                     }
                 }
             } else if ty.is_enumlike() {
-                let near = suggest(&format!("GL_{w}"), ENUM_NAMES.iter().map(|(n, _)| *n))
-                    .or_else(|| suggest(w, ENUM_NAMES.iter().map(|(n, _)| *n)));
+                let near = suggest(&format!("GL_{w}"), gl::all_enums().map(|e| e.name))
+                    .or_else(|| suggest(w, gl::all_enums().map(|e| e.name)));
                 return Err(self.err(
                     K::UnknownEnum,
                     col,

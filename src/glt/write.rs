@@ -8,7 +8,7 @@
 use std::fmt::Write as _;
 
 use super::{Arg, Call, Elem, Param, Signature, Stream};
-use crate::gl::ENUM_NAMES;
+use crate::gl;
 
 /// The canonical text of `stream`: `@size` on line 1, call `i` on line `i + 2`.
 pub fn write(stream: &Stream) -> String {
@@ -72,23 +72,47 @@ fn int_text(func: &Signature, index: usize, param: Param, v: i64) -> String {
             Some(name) => name.to_string(),
             None => format!("0x{e:04X}"),
         },
-        (Param::Bitfield, Some(bits)) => bitfield_text(bits),
+        (Param::Bitfield, Some(bits)) => bitfield_text(func.name, bits),
         (Param::Bool, Some(0)) => "GL_FALSE".to_string(),
         (Param::Bool, Some(1)) => "GL_TRUE".to_string(),
         _ => v.to_string(),
     }
 }
 
-/// `GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT`; bits without a name in hex.
-pub(crate) fn bitfield_text(bits: u32) -> String {
+/// The single-bit names a bitfield parameter of `func` takes: attribute groups for
+/// `glPushAttrib`, client groups for `glPushClientAttrib`, buffer bits otherwise.
+fn bit_names(func: &str) -> impl Iterator<Item = (&'static str, u32)> + '_ {
+    let keep = move |n: &str| match func {
+        "glPushAttrib" => !n.starts_with("GL_CLIENT_"),
+        "glPushClientAttrib" => n.starts_with("GL_CLIENT_"),
+        _ => n.ends_with("_BUFFER_BIT"),
+    };
+    gl::all_enums()
+        .filter(move |e| {
+            !gl::is_alias(e)
+                && e.name.ends_with("_BIT")
+                && e.value.count_ones() == 1
+                && keep(e.name)
+        })
+        .map(|e| (e.name, e.value))
+}
+
+/// `GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT` for a bitfield argument of `func`
+/// (`glClear`'s buffer bits, `glPushAttrib`'s attribute groups); `GL_ALL_ATTRIB_BITS`
+/// for all of them; bits without a name in hex.
+pub(crate) fn bitfield_text(func: &str, bits: u32) -> String {
     if bits == 0 {
         return "0".to_string();
     }
-    let mut names: Vec<(&str, u32)> = ENUM_NAMES
-        .iter()
-        .filter(|(n, v)| n.ends_with("_BIT") && v.count_ones() == 1)
-        .copied()
-        .collect();
+    if bits == gl::GL_ALL_ATTRIB_BITS && matches!(func, "glPushAttrib" | "glPushClientAttrib") {
+        return if func == "glPushAttrib" {
+            "GL_ALL_ATTRIB_BITS"
+        } else {
+            "GL_CLIENT_ALL_ATTRIB_BITS"
+        }
+        .to_string();
+    }
+    let mut names: Vec<(&str, u32)> = bit_names(func).collect();
     names.sort_by_key(|e| std::cmp::Reverse(e.1));
     names.dedup_by_key(|e| e.1);
     let mut rest = bits;
@@ -175,6 +199,8 @@ fn role_only(name: &str) -> bool {
             name,
             "GL_TRUE"
                 | "GL_FALSE"
+                | "GL_ALL_ATTRIB_BITS"
+                | "GL_CLIENT_ALL_ATTRIB_BITS"
                 | "GL_NO_ERROR"
                 | "GL_POINTS"
                 | "GL_LINES"
@@ -201,11 +227,7 @@ pub(crate) fn enum_name_for(func: &str, index: usize, value: u32) -> Option<&'st
 
 /// The name of `value` in `role`; see [`enum_name_for`].
 pub(crate) fn name_in_role(role: Role, value: u32) -> Option<&'static str> {
-    let mut cands: Vec<&'static str> = ENUM_NAMES
-        .iter()
-        .filter(|(_, v)| *v == value)
-        .map(|(n, _)| *n)
-        .collect();
+    let mut cands: Vec<&'static str> = gl::names_of(value).collect();
     cands.dedup();
     if cands.len() <= 1 {
         return cands.first().copied();
@@ -223,7 +245,10 @@ pub(crate) fn name_in_role(role: Role, value: u32) -> Option<&'static str> {
     let general: Vec<&'static str> = cands.into_iter().filter(|n| !role_only(n)).collect();
     match general.as_slice() {
         [one] => Some(one),
-        _ => None,
+        [] => None,
+        // Several GL 1.x names for one value (GL_POINT_SIZE_RANGE and
+        // GL_SMOOTH_POINT_SIZE_RANGE): the registry's primary name.
+        _ => gl::enum_name(value).filter(|p| general.contains(p)),
     }
 }
 

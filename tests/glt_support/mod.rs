@@ -123,7 +123,7 @@ impl Lcg {
 pub fn int_for(r: &mut Lcg, ty: Param) -> i64 {
     match ty {
         Param::Enum => match r.below(3) {
-            0 => ENUM_NAMES[r.below(ENUM_NAMES.len() as u64) as usize].1 as i64,
+            0 => GL1X_ENUMS[r.below(GL1X_ENUMS.len() as u64) as usize].value as i64,
             1 => r.below(1 << 32) as i64,
             _ => r.range(0, 10),
         },
@@ -224,9 +224,9 @@ pub fn random_call(r: &mut Lcg, sig: &'static Signature, line: usize, exact: boo
             }),
             p if matches!(p, Param::Enum) && pname_like(sig, i) && r.below(2) == 0 => {
                 // A pname that the function knows, so that arrays get their exact count.
-                let known: Vec<u32> = ENUM_NAMES
+                let known: Vec<u32> = GL1X_ENUMS
                     .iter()
-                    .map(|(_, v)| *v)
+                    .map(|e| e.value)
                     .filter(|v| pname_count(sig.name, *v).is_some())
                     .collect();
                 Arg::Int(known[r.below(known.len() as u64) as usize] as i64)

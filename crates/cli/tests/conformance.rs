@@ -133,6 +133,12 @@ const ENUMS_NOT_IN_THE_CORPUS: &[&str] = &[
     "GL_UNSIGNED_INT",
     "GL_FLOAT",
     "GL_DOUBLE",
+    "GL_BGR",
+    "GL_BGRA",
+    "GL_DEPTH_COMPONENT16",
+    "GL_INTENSITY",
+    "GL_R3_G3_B2",
+    "GL_FUNC_ADD",
     // minigl extensions.
     "GL_PHONG_WIN",
     "GL_PHONG_HINT_WIN",
@@ -144,18 +150,39 @@ const ENUMS_NOT_IN_THE_CORPUS: &[&str] = &[
     "GL_OUT_OF_MEMORY",
 ];
 
-/// Every other enumerant appears in some case.
+/// The `GL_` names minigl's API and pipeline layers use (`src/api/`, `src/pipeline/`):
+/// the enumerants whose behaviour minigl models.
+fn modelled_enums() -> HashSet<String> {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../src");
+    let mut names = HashSet::new();
+    for dir in ["api", "pipeline"] {
+        for path in minigl_cli::case::files_below(&root.join(dir), &["rs"]).unwrap() {
+            let text = std::fs::read_to_string(&path).unwrap();
+            for word in text.split(|ch: char| !(ch.is_ascii_alphanumeric() || ch == '_')) {
+                if word.starts_with("GL_") && minigl::gl::enum_value(word).is_some() {
+                    names.insert(word.to_string());
+                }
+            }
+        }
+    }
+    names
+}
+
+/// Every other enumerant minigl models appears in some case.
 #[test]
 fn every_enum_is_exercised() {
     let text: String = cases().iter().map(|c| c.text.as_str()).collect();
     let used: HashSet<&str> = text
         .split(|ch: char| !(ch.is_ascii_alphanumeric() || ch == '_'))
         .collect();
-    let missing: Vec<&str> = minigl::gl::ENUM_NAMES
+    let modelled = modelled_enums();
+    assert!(modelled.len() > 150, "{}", modelled.len());
+    let mut missing: Vec<&str> = modelled
         .iter()
-        .map(|(n, _)| *n)
+        .map(String::as_str)
         .filter(|n| !used.contains(n) && !ENUMS_NOT_IN_THE_CORPUS.contains(n))
         .collect();
+    missing.sort();
     assert!(missing.is_empty(), "enumerants no case uses: {missing:?}");
 }
 
