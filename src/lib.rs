@@ -70,5 +70,5 @@ pub mod math;
 pub mod pipeline;
 pub mod profile;
 
-pub use api::{Context, ContextError, Gl, GlError, Primitive, Unmodelled};
+pub use api::{Context, ContextError, Gl, GlError, Primitive, Unmodelled, UnmodelledPolicy};
 pub use profile::Profile;

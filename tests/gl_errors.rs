@@ -274,6 +274,66 @@ fn unmodelled_features_are_reported_not_ignored() {
     );
     assert_eq!(gl.is_enabled(GL_TEXTURE_2D), GL_TRUE as u8);
     assert_eq!(gl.get_error(), GL_NO_ERROR);
+    gl.matrix_mode(GL_TEXTURE);
+    assert_eq!(gl.unmodelled_count(), 2);
+    assert_eq!(gl.unmodelled_calls()[1].function, "glMatrixMode");
+}
+
+/// What a generic program sees: the query on the `Gl` trait.
+fn first_unmodelled<G: Gl>(gl: &mut G) -> Option<String> {
+    gl.enable(GL_FOG);
+    gl.unmodelled().map(|u| u.to_string())
+}
+
+#[test]
+fn unmodelled_calls_are_visible_to_generic_code() {
+    let mut gl = ctx();
+    assert_eq!(
+        first_unmodelled(&mut gl).as_deref(),
+        Some("glEnable(GL_FOG) is outside the modelled subset")
+    );
+    let mut rec = minigl::glt::Recorder::new(ctx());
+    assert!(
+        first_unmodelled(&mut rec).is_some(),
+        "the recorder forwards the query"
+    );
+}
+
+#[test]
+fn a_strict_context_reports_the_first_unmodelled_call_at_once() {
+    use std::sync::{Arc, Mutex};
+    // As a GL error, readable at that call.
+    let mut gl = ctx();
+    gl.set_unmodelled_policy(minigl::UnmodelledPolicy::GlError);
+    gl.clear(GL_COLOR_BUFFER_BIT);
+    assert_eq!(gl.get_error(), GL_NO_ERROR);
+    gl.enable(GL_TEXTURE_1D);
+    assert_eq!(gl.get_error(), GL_INVALID_OPERATION);
+    // Through a callback, at the call.
+    let seen = Arc::new(Mutex::new(Vec::new()));
+    let log = seen.clone();
+    let mut gl = ctx();
+    gl.set_unmodelled_policy(minigl::UnmodelledPolicy::Callback(Arc::new(move |u| {
+        log.lock().unwrap().push(u.to_string())
+    })));
+    gl.enable(GL_TEXTURE_2D);
+    assert_eq!(
+        *seen.lock().unwrap(),
+        ["glEnable(GL_TEXTURE_2D) is outside the modelled subset"]
+    );
+    assert_eq!(gl.get_error(), GL_NO_ERROR, "a callback raises no GL error");
+    // A panic only for a context that asks for one.
+    let r = std::panic::catch_unwind(|| {
+        let mut gl = ctx();
+        gl.set_unmodelled_policy(minigl::UnmodelledPolicy::Panic);
+        gl.enable(GL_TEXTURE_2D);
+    });
+    let msg = r.unwrap_err();
+    let msg = msg.downcast_ref::<String>().unwrap();
+    assert_eq!(
+        msg,
+        "minigl: glEnable(GL_TEXTURE_2D) is outside the modelled subset"
+    );
 }
 
 #[test]

@@ -56,15 +56,51 @@ fn gl_errors_are_not_replay_errors() {
 }
 
 #[test]
-fn unmodelled_gl_stops_at_its_line() {
-    let e = run("glClear GL_COLOR_BUFFER_BIT\n# textures\nglEnable GL_TEXTURE_2D\nglGetError\n")
+fn unmodelled_gl_is_refused_with_its_position() {
+    let e = run("glClear GL_COLOR_BUFFER_BIT\n# textures\n  glEnable GL_TEXTURE_2D\nglGetError\n")
         .unwrap_err();
     assert_eq!(e.line(), Some(3));
-    assert!(matches!(e, ReplayError::Unmodelled { line: 3, .. }));
+    let ReplayError::Unmodelled { calls, .. } = &e else {
+        panic!("{e}")
+    };
+    assert_eq!((calls[0].line, calls[0].col), (3, 3));
     assert_eq!(
         e.to_string(),
-        "line 3: glEnable(GL_TEXTURE_2D) is outside the modelled subset"
+        "3:3: glEnable(GL_TEXTURE_2D) is outside the modelled subset"
     );
+    assert_eq!(
+        e.in_file("m.glt").to_string(),
+        "m.glt:3:3: glEnable(GL_TEXTURE_2D) is outside the modelled subset"
+    );
+}
+
+#[test]
+fn every_unmodelled_call_is_listed_with_a_count() {
+    let text = "glEnable GL_TEXTURE_2D\nglMatrixMode GL_TEXTURE\nglClear GL_COLOR_BUFFER_BIT\nglEnable GL_FOG\n";
+    let e = run(text).unwrap_err().in_file("p.glt");
+    assert_eq!(
+        e.to_string(),
+        "p.glt: 3 calls are outside the modelled subset:\n  \
+         p.glt:1:1: glEnable(GL_TEXTURE_2D)\n  \
+         p.glt:2:1: glMatrixMode(GL_TEXTURE)\n  \
+         p.glt:4:1: glEnable(GL_FOG)"
+    );
+    // Unmodelled functions are found when parsing, together with the modelled calls'
+    // refusals, in stream order.
+    let text = "glEnable GL_TEXTURE_2D\nglTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, p);\nglFlush\n glFogf GL_FOG_DENSITY 1\n";
+    let e = parse(text, "q.glt").unwrap_err();
+    assert_eq!(e.kind, minigl::glt::ParseErrorKind::Unmodelled);
+    assert_eq!((e.line, e.col), (1, 1));
+    assert_eq!(
+        e.to_string(),
+        "q.glt: 3 calls are outside the modelled subset:\n  \
+         q.glt:1:1: glEnable(GL_TEXTURE_2D)\n  \
+         q.glt:2:1: glTexImage2D\n  \
+         q.glt:4:2: glFogf"
+    );
+    // A malformed line is still the error, whatever the unmodelled calls.
+    let e = parse("glTexImage2D 1\nglBegin(\n", "r.glt").unwrap_err();
+    assert_eq!(e.kind, minigl::glt::ParseErrorKind::Syntax);
 }
 
 #[test]

@@ -153,6 +153,7 @@ proptest! {
                 func: minigl::glt::signature("glVertex2f").unwrap(),
                 args: vec![Arg::Float(f64::from(a)), Arg::Float(f64::from(b))],
                 line: 2,
+                col: 1,
             }],
         };
         let back = parse(&write(&s), "w").unwrap();

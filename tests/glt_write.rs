@@ -12,6 +12,7 @@ fn call(name: &str, args: Vec<Arg>) -> Call {
         func: minigl::glt::signature(name).unwrap(),
         args,
         line: 2,
+        col: 1,
     }
 }
 

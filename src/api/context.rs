@@ -43,8 +43,10 @@ impl std::fmt::Display for ContextError {
 impl std::error::Error for ContextError {}
 
 /// A real GL feature that minigl does not model, used through a modelled function
-/// (e.g. `glEnable(GL_TEXTURE_2D)`). minigl never ignores such a call silently: the
-/// first one is kept and reported by [`Context::unmodelled`].
+/// (e.g. `glEnable(GL_TEXTURE_2D)`). minigl never ignores such a call silently: every
+/// one is kept (the first [`MAX_UNMODELLED_KEPT`]) and reported by
+/// [`Gl::unmodelled`](crate::Gl::unmodelled) and [`Gl::unmodelled_calls`](crate::Gl::unmodelled_calls),
+/// and at once as the context's [`UnmodelledPolicy`] says.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Unmodelled {
     /// The GL function called.
@@ -64,6 +66,38 @@ impl std::fmt::Display for Unmodelled {
 }
 
 impl std::error::Error for Unmodelled {}
+
+/// Most unmodelled calls a context keeps (it counts them all).
+pub const MAX_UNMODELLED_KEPT: usize = 4096;
+
+/// What a [`Context`] does at once when a call asks for GL outside the modelled subset
+/// ([`Context::set_unmodelled_policy`]). Every policy also records the call
+/// ([`Gl::unmodelled_calls`](crate::Gl::unmodelled_calls)).
+#[derive(Clone, Default)]
+pub enum UnmodelledPolicy {
+    /// Only record it; GL's error flag stays as GL would leave it (the default).
+    #[default]
+    Record,
+    /// Strict: also raise `GL_INVALID_OPERATION`, so a program checking `glGetError`
+    /// finds out at that call (GL itself raises no error: the feature exists in GL).
+    GlError,
+    /// Strict: also call this function with the call, at once.
+    Callback(std::sync::Arc<dyn Fn(&Unmodelled) + Send + Sync>),
+    /// Strict: panic with the call's description (only for programs that opt in, e.g. a
+    /// port's tests).
+    Panic,
+}
+
+impl std::fmt::Debug for UnmodelledPolicy {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            UnmodelledPolicy::Record => "Record",
+            UnmodelledPolicy::GlError => "GlError",
+            UnmodelledPolicy::Callback(_) => "Callback(..)",
+            UnmodelledPolicy::Panic => "Panic",
+        })
+    }
+}
 
 /// An OpenGL 1.x context rendering into its own RGBA8 + 24-bit depth framebuffer.
 ///
@@ -95,7 +129,10 @@ pub struct Context {
     pub(crate) vertices: Vec<Vertex>,
     /// Resolved per-vertex state, rebuilt after any state change.
     pub(crate) vertex_setup: Option<VertexSetup>,
-    pub(crate) unmodelled: Option<Unmodelled>,
+    /// Unmodelled calls (the first [`MAX_UNMODELLED_KEPT`]) and how many there were.
+    pub(crate) unmodelled: Vec<Unmodelled>,
+    pub(crate) unmodelled_count: usize,
+    pub(crate) unmodelled_policy: UnmodelledPolicy,
     /// Capabilities outside the subset that were enabled (for `glIsEnabled`).
     pub(crate) unmodelled_caps: Vec<GLenum>,
     /// Rendering profile and rasterizer threads (`crate::profile`).
@@ -124,7 +161,9 @@ impl Context {
             begin_mode: None,
             vertices: Vec::new(),
             vertex_setup: None,
-            unmodelled: None,
+            unmodelled: Vec::new(),
+            unmodelled_count: 0,
+            unmodelled_policy: UnmodelledPolicy::Record,
             unmodelled_caps: Vec::new(),
             profile: crate::profile::Profile::Exact,
             threads: 1,
@@ -162,9 +201,25 @@ impl Context {
         image::RgbaImage::from_raw(w, h, top_down).expect("buffer has width*height*4 bytes")
     }
 
-    /// The first use of a GL feature outside the modelled subset, if any.
+    /// The first call that asked for GL outside the modelled subset, if any (the same as
+    /// [`Gl::unmodelled`](crate::Gl::unmodelled), without the trait in scope).
     pub fn unmodelled(&self) -> Option<&Unmodelled> {
-        self.unmodelled.as_ref()
+        self.unmodelled.first()
+    }
+
+    /// Sets what the context does at once when a call asks for GL outside the modelled
+    /// subset (recording it always happens).
+    ///
+    /// ```
+    /// use minigl::{gl::*, Context, Gl, UnmodelledPolicy};
+    /// let mut gl = Context::new(8, 8).unwrap();
+    /// gl.set_unmodelled_policy(UnmodelledPolicy::GlError);
+    /// gl.enable(GL_TEXTURE_2D);
+    /// assert_eq!(gl.get_error(), GL_INVALID_OPERATION);
+    /// assert_eq!(gl.unmodelled().unwrap().to_string(), "glEnable(GL_TEXTURE_2D) is outside the modelled subset");
+    /// ```
+    pub fn set_unmodelled_policy(&mut self, policy: UnmodelledPolicy) {
+        self.unmodelled_policy = policy;
     }
 
     /// The GL state (read-only), for tools and tests.
@@ -179,10 +234,18 @@ impl Context {
         }
     }
 
-    /// Records an unmodelled feature (the first one is kept).
+    /// Records a call outside the modelled subset and reports it as the policy says.
     pub(crate) fn set_unmodelled(&mut self, function: &'static str, what: String) {
-        if self.unmodelled.is_none() {
-            self.unmodelled = Some(Unmodelled { function, what });
+        let u = Unmodelled { function, what };
+        self.unmodelled_count += 1;
+        match &self.unmodelled_policy {
+            UnmodelledPolicy::Record => {}
+            UnmodelledPolicy::GlError => self.set_error(GL_INVALID_OPERATION),
+            UnmodelledPolicy::Callback(f) => f(&u),
+            UnmodelledPolicy::Panic => panic!("minigl: {u}"),
+        }
+        if self.unmodelled.len() < MAX_UNMODELLED_KEPT {
+            self.unmodelled.push(u);
         }
     }
 

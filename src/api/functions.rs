@@ -166,6 +166,25 @@ macro_rules! define_gl_trait {
                 #[doc = concat!("`", $cname, "`")]
                 fn $method(&mut self $(, $p: $crate::gl_param_type!($kind $t))*) $(-> $ret)?;
             )*
+
+            /// The first call so far that asked for GL outside the implementation's
+            /// modelled subset (`glEnable(GL_TEXTURE_2D)` on minigl), which GL itself
+            /// would not flag; `None` when there was none (always for Mesa, which
+            /// models all of GL).
+            fn unmodelled(&self) -> Option<&$crate::Unmodelled> {
+                self.unmodelled_calls().first()
+            }
+
+            /// Every such call so far, oldest first (a context keeps the first
+            /// [`MAX_UNMODELLED_KEPT`](crate::api::MAX_UNMODELLED_KEPT)).
+            fn unmodelled_calls(&self) -> &[$crate::Unmodelled] {
+                &[]
+            }
+
+            /// How many such calls there were (all of them, kept or not).
+            fn unmodelled_count(&self) -> usize {
+                self.unmodelled_calls().len()
+            }
         }
     };
 }

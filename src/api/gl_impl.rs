@@ -94,6 +94,12 @@ fn light_ints(pname: GLenum, p: &[i32]) -> Vec<f32> {
 }
 
 impl Gl for Context {
+    fn unmodelled_calls(&self) -> &[crate::Unmodelled] {
+        &self.unmodelled
+    }
+    fn unmodelled_count(&self) -> usize {
+        self.unmodelled_count
+    }
     fn begin(&mut self, mode: GLenum) {
         self.begin_impl(mode);
     }

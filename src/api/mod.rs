@@ -20,6 +20,6 @@ pub mod rust_api;
 pub mod state;
 pub mod transform;
 
-pub use context::{Context, ContextError, Unmodelled};
+pub use context::{Context, ContextError, Unmodelled, UnmodelledPolicy, MAX_UNMODELLED_KEPT};
 pub use functions::Gl;
 pub use rust_api::{GlError, Primitive};

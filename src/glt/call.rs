@@ -20,8 +20,10 @@ pub struct Call {
     pub func: &'static super::Signature,
     /// Arguments in C order, one per parameter.
     pub args: Vec<Arg>,
-    /// 1-based source line (0 for recorded calls).
+    /// 1-based source line (for a recorded call, its line in the written stream).
     pub line: usize,
+    /// 1-based column of the function name on its line (1 for a recorded call).
+    pub col: usize,
 }
 
 /// A parsed `.glt` stream.

@@ -30,6 +30,63 @@ pub enum ParseErrorKind {
     Io,
 }
 
+/// One call of a stream that asks for GL outside the modelled subset: an unmodelled
+/// function (`glTexImage2D`) or a modelled one asked for an unmodelled feature
+/// (`glEnable(GL_TEXTURE_2D)`).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct UnmodelledCall {
+    /// 1-based line of the call.
+    pub line: usize,
+    /// 1-based column of the function name.
+    pub col: usize,
+    /// The call, e.g. `glTexImage2D` or `glEnable(GL_TEXTURE_2D)`.
+    pub what: String,
+}
+
+/// Most unmodelled calls an error message lists (the count covers them all).
+pub const MAX_LISTED: usize = 1000;
+
+/// Writes the refusal of a stream's unmodelled calls: one call as
+/// `file:line:col: … is outside the modelled subset`, several as a counted list, one
+/// `file:line:col: call` a line.
+fn write_unmodelled(
+    f: &mut fmt::Formatter<'_>,
+    file: &str,
+    calls: &[UnmodelledCall],
+) -> fmt::Result {
+    let at = |c: &UnmodelledCall| {
+        if file.is_empty() {
+            format!("{}:{}", c.line, c.col)
+        } else {
+            format!("{file}:{}:{}", c.line, c.col)
+        }
+    };
+    match calls {
+        [] => write!(f, "{file}: no call is outside the modelled subset"),
+        [one] => write!(
+            f,
+            "{}: {} is outside the modelled subset",
+            at(one),
+            one.what
+        ),
+        many => {
+            let whole = if file.is_empty() { "the stream" } else { file };
+            write!(
+                f,
+                "{whole}: {} calls are outside the modelled subset:",
+                many.len()
+            )?;
+            for c in many.iter().take(MAX_LISTED) {
+                write!(f, "\n  {}: {}", at(c), c.what)?;
+            }
+            if many.len() > MAX_LISTED {
+                write!(f, "\n  … and {} more", many.len() - MAX_LISTED)?;
+            }
+            Ok(())
+        }
+    }
+}
+
 /// A stream that does not parse: where (file, 1-based line and column of the
 /// offending token) and what was expected.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -44,11 +101,16 @@ pub struct ParseError {
     pub kind: ParseErrorKind,
     /// What is wrong and what was expected, without the location.
     pub message: String,
+    /// For [`ParseErrorKind::Unmodelled`]: every call of the stream outside the
+    /// modelled subset, in order (the first is at `line`:`col`); empty otherwise.
+    pub unmodelled: Vec<UnmodelledCall>,
 }
 
 impl fmt::Display for ParseError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.line == 0 {
+        if !self.unmodelled.is_empty() {
+            write_unmodelled(f, &self.file, &self.unmodelled)
+        } else if self.line == 0 {
             write!(f, "{}: {}", self.file, self.message)
         } else {
             write!(
@@ -62,26 +124,39 @@ impl fmt::Display for ParseError {
 
 impl std::error::Error for ParseError {}
 
-/// Why [`replay_minigl`](super::replay_minigl) stopped.
+/// Why [`replay_minigl`](super::replay_minigl) refused a stream.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum ReplayError {
     /// The stream's `@size` was refused by [`Context::new`](crate::Context::new).
     Context(crate::ContextError),
-    /// A call used GL that minigl does not model (`glEnable(GL_TEXTURE_2D)`).
+    /// Calls used GL that minigl does not model (`glEnable(GL_TEXTURE_2D)`): every one
+    /// of the stream, in order. The stream was replayed to its end; its picture is not
+    /// the program's.
     Unmodelled {
-        /// The stream line of the call ([`Call::line`](super::Call::line)).
-        line: usize,
-        /// What minigl reported.
-        unmodelled: crate::Unmodelled,
+        /// The stream's file name (empty when unknown; see [`ReplayError::in_file`]).
+        file: String,
+        /// The calls.
+        calls: Vec<UnmodelledCall>,
     },
 }
 
 impl ReplayError {
-    /// The stream line the error is on, if it is a call's.
+    /// The stream line of the first refused call, if the error is about calls.
     pub fn line(&self) -> Option<usize> {
         match self {
             ReplayError::Context(_) => None,
-            ReplayError::Unmodelled { line, .. } => Some(*line),
+            ReplayError::Unmodelled { calls, .. } => calls.first().map(|c| c.line),
+        }
+    }
+
+    /// The error with the stream's file name, so that it reads `file:line:col`.
+    pub fn in_file(self, name: &str) -> ReplayError {
+        match self {
+            ReplayError::Unmodelled { calls, .. } => ReplayError::Unmodelled {
+                file: name.to_string(),
+                calls,
+            },
+            e => e,
         }
     }
 }
@@ -90,7 +165,7 @@ impl fmt::Display for ReplayError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             ReplayError::Context(e) => write!(f, "cannot create the context: {e}"),
-            ReplayError::Unmodelled { line, unmodelled } => write!(f, "line {line}: {unmodelled}"),
+            ReplayError::Unmodelled { file, calls } => write_unmodelled(f, file, calls),
         }
     }
 }
@@ -99,7 +174,7 @@ impl std::error::Error for ReplayError {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
             ReplayError::Context(e) => Some(e),
-            ReplayError::Unmodelled { unmodelled, .. } => Some(unmodelled),
+            ReplayError::Unmodelled { .. } => None,
         }
     }
 }

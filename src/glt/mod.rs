@@ -10,7 +10,7 @@ mod signature;
 mod write;
 
 pub use call::{Arg, Call, QueryValue, Stream};
-pub use error::{ParseError, ParseErrorKind, ReplayError};
+pub use error::{ParseError, ParseErrorKind, ReplayError, UnmodelledCall};
 pub use format::{format_f32, format_f64, format_query};
 pub use parse::{parse, parse_file, DEFAULT_SIZE, MAX_READ_PIXELS, MAX_SIZE};
 pub use recorder::Recorder;

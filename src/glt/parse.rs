@@ -5,7 +5,7 @@
 
 use std::path::Path;
 
-use super::error::{ParseError, ParseErrorKind as K};
+use super::error::{ParseError, ParseErrorKind as K, UnmodelledCall};
 use super::{is_unmodelled, SIGNATURES};
 use super::{pname_count, signature, Arg, Call, Count, Elem, Param, Signature, Stream};
 use crate::gl;
@@ -33,6 +33,9 @@ pub fn parse(text: &str, file: &str) -> Result<Stream, ParseError> {
         calls: Vec::new(),
     };
     let mut size_line: Option<usize> = None;
+    // Calls of functions outside the modelled subset: every one is reported, with the
+    // modelled calls' own refusals (`glEnable(GL_TEXTURE_2D)`), once the rest parses.
+    let mut unmodelled: Vec<UnmodelledCall> = Vec::new();
     for (i, raw) in text.lines().enumerate() {
         let lp = LineParser {
             file,
@@ -52,7 +55,28 @@ pub fn parse(text: &str, file: &str) -> Result<Stream, ParseError> {
                 continue;
             }
         }
-        stream.calls.push(lp.call(&toks)?);
+        match lp.call(&toks) {
+            Ok(call) => stream.calls.push(call),
+            Err(e) if e.kind == K::Unmodelled => unmodelled.push(UnmodelledCall {
+                line: e.line,
+                col: e.col,
+                what: first.tok.text().to_string(),
+            }),
+            Err(e) => return Err(e),
+        }
+    }
+    if !unmodelled.is_empty() {
+        unmodelled.extend(super::replay::unmodelled_in(&stream));
+        unmodelled.sort_by_key(|c| (c.line, c.col));
+        let (line, col) = (unmodelled[0].line, unmodelled[0].col);
+        return Err(ParseError {
+            file: file.to_string(),
+            line,
+            col,
+            kind: K::Unmodelled,
+            message: format!("{} is outside the modelled subset", unmodelled[0].what),
+            unmodelled,
+        });
     }
     Ok(stream)
 }
@@ -67,6 +91,7 @@ pub fn parse_file(path: impl AsRef<Path>) -> Result<Stream, ParseError> {
         col: 0,
         kind: K::Io,
         message: format!("cannot read the stream: {e}"),
+        unmodelled: Vec::new(),
     })?;
     match std::str::from_utf8(&bytes) {
         Ok(text) => parse(text, &file),
@@ -81,6 +106,7 @@ pub fn parse_file(path: impl AsRef<Path>) -> Result<Stream, ParseError> {
                 col,
                 kind: K::Io,
                 message: "the stream is not UTF-8 text".to_string(),
+                unmodelled: Vec::new(),
             })
         }
     }
@@ -475,6 +501,7 @@ impl<'a> LineParser<'a> {
             col,
             kind,
             message: message.into(),
+            unmodelled: Vec::new(),
         }
     }
 
@@ -637,6 +664,7 @@ impl<'a> LineParser<'a> {
             func: sig,
             args,
             line: self.line,
+            col: first.col,
         })
     }
 

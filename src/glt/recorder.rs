@@ -106,7 +106,12 @@ impl<G: Gl> Recorder<G> {
             }
         }
         let line = self.calls.len() + 2;
-        self.calls.push(Call { func, args, line });
+        self.calls.push(Call {
+            func,
+            args,
+            line,
+            col: 1,
+        });
     }
 }
 
@@ -160,6 +165,12 @@ macro_rules! define_recorder {
     ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)?;)*) => {
         #[allow(clippy::too_many_arguments)]
         impl<G: Gl> Gl for Recorder<G> {
+            fn unmodelled_calls(&self) -> &[crate::Unmodelled] {
+                self.inner.unmodelled_calls()
+            }
+            fn unmodelled_count(&self) -> usize {
+                self.inner.unmodelled_count()
+            }
             $(
                 fn $method(&mut self $(, $p: $crate::gl_param_type!($kind $t))*) $(-> $ret)? {
                     let args = vec![$(record_arg!($kind $t, $p)),*];

@@ -2,7 +2,7 @@
 //! trait method with its arguments converted to the C types, and each query
 //! prints one line with [`format_query`].
 
-use super::error::ReplayError;
+use super::error::{ReplayError, UnmodelledCall};
 use super::format::format_query;
 use super::{Arg, Call, Elem, Param, QueryValue, Ret, Stream};
 use crate::gl::types::*;
@@ -206,22 +206,50 @@ pub fn replay<G: Gl + ?Sized>(stream: &Stream, gl: &mut G) -> Vec<String> {
 /// stream's size; returns the context (its colour buffer is the result) and
 /// the query lines.
 ///
-/// The first call that uses GL outside the modelled subset
-/// ([`Context::unmodelled`](crate::Context::unmodelled)) stops the replay with
-/// an error naming its line.
+/// A stream with calls outside the modelled subset
+/// ([`Gl::unmodelled_calls`](crate::Gl::unmodelled_calls)) is replayed to its end
+/// and refused with every such call listed ([`ReplayError::Unmodelled`]; name the
+/// file with [`ReplayError::in_file`]).
 pub fn replay_minigl(stream: &Stream) -> Result<(crate::Context, Vec<String>), ReplayError> {
     let mut ctx = crate::Context::new(stream.width, stream.height).map_err(ReplayError::Context)?;
+    let (lines, calls) = replay_collecting(stream, &mut ctx);
+    if !calls.is_empty() {
+        return Err(ReplayError::Unmodelled {
+            file: String::new(),
+            calls,
+        });
+    }
+    Ok((ctx, lines))
+}
+
+/// Replays every call on `ctx`; returns the query lines and the calls that asked for
+/// unmodelled GL, each with its stream position.
+fn replay_collecting(
+    stream: &Stream,
+    ctx: &mut crate::Context,
+) -> (Vec<String>, Vec<UnmodelledCall>) {
     let mut lines = Vec::new();
+    let mut refused = Vec::new();
     for call in &stream.calls {
-        if let Some(line) = replay_call(call, &mut ctx) {
+        if let Some(line) = replay_call(call, ctx) {
             lines.push(line);
         }
-        if let Some(u) = ctx.unmodelled() {
-            return Err(ReplayError::Unmodelled {
+        for u in ctx.unmodelled.drain(..) {
+            refused.push(UnmodelledCall {
                 line: call.line,
-                unmodelled: u.clone(),
+                col: call.col,
+                what: format!("{}({})", u.function, u.what),
             });
         }
     }
-    Ok((ctx, lines))
+    (lines, refused)
+}
+
+/// The calls of `stream` that ask minigl for GL outside the modelled subset, found by
+/// replaying it on a 1×1 context (what is modelled does not depend on the size).
+pub(crate) fn unmodelled_in(stream: &Stream) -> Vec<UnmodelledCall> {
+    match crate::Context::new(1, 1) {
+        Ok(mut ctx) => replay_collecting(stream, &mut ctx).1,
+        Err(_) => Vec::new(),
+    }
 }

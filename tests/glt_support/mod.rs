@@ -239,6 +239,7 @@ pub fn random_call(r: &mut Lcg, sig: &'static Signature, line: usize, exact: boo
         func: sig,
         args,
         line,
+        col: 1,
     }
 }
 

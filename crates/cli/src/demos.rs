@@ -336,7 +336,12 @@ pub fn run_render(a: &RenderArgs) -> Result<ExitCode, String> {
         let r = if a.mesa {
             render_mesa(&stream, Backend::Egl, Driver::Llvmpipe).map_err(|e| e.to_string())?
         } else {
-            conformance::render_minigl(&stream)?
+            let (ctx, queries) = glt::replay_minigl(&stream)
+                .map_err(|e| e.in_file(&a.input.display().to_string()).to_string())?;
+            conformance::Rendered {
+                image: ctx.to_image(),
+                queries,
+            }
         };
         (r.image, r.queries)
     };

@@ -252,3 +252,32 @@ fn the_memory_probe_measures_the_framebuffer_in_a_process_of_its_own() {
         stderr(&bad)
     );
 }
+
+/// A refused stream reads like a parse error (one `minigl:` prefix, `file:line:col`)
+/// and lists every unmodelled call at once, with a count.
+#[test]
+fn replay_refusals_list_every_unmodelled_call_once_prefixed() {
+    let dir = scratch("refusal");
+    std::fs::write(
+        dir.join("t.glt"),
+        "glClear GL_COLOR_BUFFER_BIT\nglEnable GL_TEXTURE_2D\nglEnable GL_FOG\n",
+    )
+    .unwrap();
+    let r = minigl(&["render", "t.glt", "-o", "t.png"], &dir);
+    assert_eq!(r.status.code(), Some(2));
+    assert_eq!(
+        stderr(&r),
+        "minigl: t.glt: 2 calls are outside the modelled subset:\n  \
+         t.glt:2:1: glEnable(GL_TEXTURE_2D)\n  t.glt:3:1: glEnable(GL_FOG)\n"
+    );
+    std::fs::write(
+        dir.join("u.glt"),
+        "glClear GL_COLOR_BUFFER_BIT\n glTexImage2D 1 2\n",
+    )
+    .unwrap();
+    let r = minigl(&["render", "u.glt", "-o", "u.png"], &dir);
+    assert_eq!(
+        stderr(&r),
+        "minigl: u.glt:2:2: glTexImage2D is outside the modelled subset\n"
+    );
+}
