@@ -46,6 +46,7 @@ fn registry_holds_every_gl_1x_function_once() {
     for (name, proto) in [
         ("glAccum", "void glAccum(GLenum op, GLfloat value)"),
         ("glGetString", "const GLubyte *glGetString(GLenum name)"),
+        ("glMapBuffer", "void *glMapBuffer(GLenum target, GLenum access)"),
         (
             "glPolygonStipple",
             "void glPolygonStipple(const GLubyte *mask)",
@@ -129,9 +130,9 @@ fn the_macros_list_the_registry_functions() {
         assert_eq!(*name, f.name);
         assert_eq!(*tag == "modelled", f.modelled);
     }
-    let _: stubs::glGetString = probe;
+    let _: stubs::glIsTexture = probe;
 }
 
-unsafe extern "C" fn probe(_: u32) -> *const u8 {
-    std::ptr::null()
+unsafe extern "C" fn probe(_: u32) -> u8 {
+    0
 }

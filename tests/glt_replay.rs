@@ -100,10 +100,11 @@ glGetClipPlane GL_CLIP_PLANE0
 glReadPixels 0 0 2 1 GL_RGBA GL_UNSIGNED_BYTE
 glReadPixels 0 0 2 1 GL_RGB GL_UNSIGNED_BYTE
 glGetFloatv GL_FOG
+glGetFloatv GL_TRIANGLES
 glGetError
 ",
     );
-    assert_eq!(log.len(), 13);
+    assert_eq!(log.len(), 14);
     assert_eq!(log[2], "glGetFloatv(2978, out[4])");
     assert_eq!(log[8], "glGetClipPlane(12288, out[4])");
     assert_eq!(log[9], "glReadPixels(0, 0, 2, 1, 6408, 5121, out[8])");
@@ -121,8 +122,10 @@ glGetError
         "10: glGetClipPlane GL_CLIP_PLANE0 -> {2.6666666666666665 2.7916666666666665 2.9166666666666665 3.0416666666666665}",
         "11: glReadPixels 0 0 2 1 GL_RGBA GL_UNSIGNED_BYTE -> {9 46 83 120 157 194 231 12}",
         "12: glReadPixels 0 0 2 1 GL_RGB GL_UNSIGNED_BYTE -> {}",
-        "13: glGetFloatv GL_FOG -> {}",
-        "14: glGetError -> GL_NO_ERROR",
+        // A capability has one value, modelled or not; a name that is no state none.
+        "13: glGetFloatv GL_FOG -> {1.1}",
+        "14: glGetFloatv GL_TRIANGLES -> {}",
+        "15: glGetError -> GL_INVALID_ENUM",
     ];
     assert_eq!(lines, expect);
 }

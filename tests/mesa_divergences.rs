@@ -54,3 +54,27 @@ fn back_colour_material_tracks_each_vertex() {
     assert!(left[0] > 200 && left[2] < 30, "left {left:?}");
     assert!(right[2] > 200 && right[0] < 30, "right {right:?}");
 }
+
+/// GL 1.5 section 6.1.14: `glPopAttrib` restores every group its `glPushAttrib` saved,
+/// the current colour of `GL_CURRENT_BIT` included. Mesa 22.3 restores only the groups
+/// it has seen change since the push, and a nested push and pop forgets a colour
+/// change made before the inner push and flushed after it (`attrib.c` restores
+/// `PopAttribState` at the inner pop), so the outer pop keeps the changed colour.
+#[test]
+fn nested_pop_attrib_restores_the_current_colour() {
+    let mut gl = Context::new(8, 8).unwrap();
+    gl.color3f(0.0, 0.0, 1.0);
+    gl.push_attrib(GL_CURRENT_BIT);
+    gl.color3f(1.0, 0.0, 0.0);
+    gl.push_attrib(GL_LINE_BIT);
+    gl.begin(GL_LINES);
+    gl.vertex2f(-1.0, 0.0);
+    gl.vertex2f(1.0, 0.0);
+    gl.end();
+    gl.pop_attrib();
+    gl.pop_attrib();
+    let mut c = [0.0f32; 4];
+    gl.get_floatv(GL_CURRENT_COLOR, &mut c);
+    assert_eq!(c, [0.0, 0.0, 1.0, 1.0]);
+    assert_eq!(gl.get_error(), GL_NO_ERROR);
+}

@@ -244,6 +244,8 @@ def main():
     w("    /// The name written for this value (the GL 1.x name for an alias; one name per")
     w("    /// value where GL 1.x has several, e.g. `GL_LOGIC_OP` for `GL_INDEX_LOGIC_OP`).")
     w("    pub primary: &'static str,")
+    w("    /// Whether the registry lists the name as a `glGet` parameter (group `GetPName`).")
+    w("    pub get_pname: bool,")
     w("}")
     w("")
     w("/// A GL 1.x function with its C prototype as the GL 1.5 headers declare it.")
@@ -284,10 +286,11 @@ def main():
     w("pub const GL1X_ENUMS: &[EnumInfo] = &[")
     for n in order_enums:
         v = gl1[n][0]
-        w(f'    EnumInfo {{ name: "{n}", value: 0x{v:04X}, origin: Some({origin(enum_version[n])}), primary: "{primary[v]}" }},')
+        gp = "true" if "GetPName" in gl1[n][1] else "false"
+        w(f'    EnumInfo {{ name: "{n}", value: 0x{v:04X}, origin: Some({origin(enum_version[n])}), primary: "{primary[v]}", get_pname: {gp} }},')
     for n in sorted(aliases):
         v, _ = aliases[n]
-        w(f'    EnumInfo {{ name: "{n}", value: 0x{v:04X}, origin: None, primary: "{primary[v]}" }},')
+        w(f'    EnumInfo {{ name: "{n}", value: 0x{v:04X}, origin: None, primary: "{primary[v]}", get_pname: false }},')
     w("];")
     w("")
 

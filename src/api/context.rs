@@ -135,6 +135,8 @@ pub struct Context {
     pub(crate) unmodelled_policy: UnmodelledPolicy,
     /// Capabilities outside the subset that were enabled (for `glIsEnabled`).
     pub(crate) unmodelled_caps: Vec<GLenum>,
+    /// `glPushAttrib`'s stack (`GL_ATTRIB_STACK_DEPTH` entries).
+    pub(crate) attrib_stack: Vec<super::attrib::AttribEntry>,
     /// Rendering profile and rasterizer threads (`crate::profile`).
     pub(crate) profile: crate::profile::Profile,
     pub(crate) threads: usize,
@@ -165,6 +167,7 @@ impl Context {
             unmodelled_count: 0,
             unmodelled_policy: UnmodelledPolicy::Record,
             unmodelled_caps: Vec::new(),
+            attrib_stack: Vec::new(),
             profile: crate::profile::Profile::Exact,
             threads: 1,
         })
@@ -307,7 +310,21 @@ impl Context {
             self.vertex_setup = Some(self.resolve_vertex_setup());
         }
         let setup = self.vertex_setup.as_ref().expect("just resolved");
-        let v = setup.process([x, y, z, w], self.state.color, self.state.normal);
+        let mut v = setup.process([x, y, z, w], self.state.color, self.state.normal);
+        v.edge = self.state.edge_flag;
         self.vertices.push(v);
+    }
+
+    /// `glRect` (GL 1.5 section 2.9), issued as Mesa issues it: `glBegin(GL_QUADS)`, the
+    /// corners (x1, y1), (x2, y1), (x2, y2), (x1, y2) as `glVertex2f`, `glEnd`.
+    pub(crate) fn rect_impl(&mut self, [x1, y1, x2, y2]: [f32; 4]) {
+        if self.inside_begin_end() {
+            return;
+        }
+        self.begin_impl(GL_QUADS);
+        for (x, y) in [(x1, y1), (x2, y1), (x2, y2), (x1, y2)] {
+            self.vertex_impl(x, y, 0.0, 1.0);
+        }
+        self.end_impl();
     }
 }

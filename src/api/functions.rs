@@ -61,6 +61,36 @@ macro_rules! for_each_gl_function {
             color4dv "glColor4dv" (v: in [GLdouble; 4]);
             color3ubv "glColor3ubv" (v: in [GLubyte; 3]);
             color4ubv "glColor4ubv" (v: in [GLubyte; 4]);
+            color3b "glColor3b" (r: val GLbyte, g: val GLbyte, b: val GLbyte);
+            color4b "glColor4b" (r: val GLbyte, g: val GLbyte, b: val GLbyte, a: val GLbyte);
+            color3s "glColor3s" (r: val GLshort, g: val GLshort, b: val GLshort);
+            color4s "glColor4s" (r: val GLshort, g: val GLshort, b: val GLshort, a: val GLshort);
+            color3i "glColor3i" (r: val GLint, g: val GLint, b: val GLint);
+            color4i "glColor4i" (r: val GLint, g: val GLint, b: val GLint, a: val GLint);
+            color3us "glColor3us" (r: val GLushort, g: val GLushort, b: val GLushort);
+            color4us "glColor4us" (r: val GLushort, g: val GLushort, b: val GLushort, a: val GLushort);
+            color3ui "glColor3ui" (r: val GLuint, g: val GLuint, b: val GLuint);
+            color4ui "glColor4ui" (r: val GLuint, g: val GLuint, b: val GLuint, a: val GLuint);
+            color3bv "glColor3bv" (v: in [GLbyte; 3]);
+            color4bv "glColor4bv" (v: in [GLbyte; 4]);
+            color3sv "glColor3sv" (v: in [GLshort; 3]);
+            color4sv "glColor4sv" (v: in [GLshort; 4]);
+            color3iv "glColor3iv" (v: in [GLint; 3]);
+            color4iv "glColor4iv" (v: in [GLint; 4]);
+            color3usv "glColor3usv" (v: in [GLushort; 3]);
+            color4usv "glColor4usv" (v: in [GLushort; 4]);
+            color3uiv "glColor3uiv" (v: in [GLuint; 3]);
+            color4uiv "glColor4uiv" (v: in [GLuint; 4]);
+            edge_flag "glEdgeFlag" (flag: val GLboolean);
+            edge_flagv "glEdgeFlagv" (flag: in [GLboolean; 1]);
+            rects "glRects" (x1: val GLshort, y1: val GLshort, x2: val GLshort, y2: val GLshort);
+            recti "glRecti" (x1: val GLint, y1: val GLint, x2: val GLint, y2: val GLint);
+            rectf "glRectf" (x1: val GLfloat, y1: val GLfloat, x2: val GLfloat, y2: val GLfloat);
+            rectd "glRectd" (x1: val GLdouble, y1: val GLdouble, x2: val GLdouble, y2: val GLdouble);
+            rectsv "glRectsv" (v1: in [GLshort; 2], v2: in [GLshort; 2]);
+            rectiv "glRectiv" (v1: in [GLint; 2], v2: in [GLint; 2]);
+            rectfv "glRectfv" (v1: in [GLfloat; 2], v2: in [GLfloat; 2]);
+            rectdv "glRectdv" (v1: in [GLdouble; 2], v2: in [GLdouble; 2]);
             matrix_mode "glMatrixMode" (mode: val GLenum);
             load_identity "glLoadIdentity" ();
             load_matrixf "glLoadMatrixf" (m: in [GLfloat; 16]);
@@ -96,6 +126,9 @@ macro_rules! for_each_gl_function {
             shade_model "glShadeModel" (mode: val GLenum);
             point_size "glPointSize" (size: val GLfloat);
             line_width "glLineWidth" (width: val GLfloat);
+            line_stipple "glLineStipple" (factor: val GLint, pattern: val GLushort);
+            polygon_stipple "glPolygonStipple" (mask: in [GLubyte; 128]);
+            get_polygon_stipple "glGetPolygonStipple" (mask: out [GLubyte; 128]);
             cull_face "glCullFace" (mode: val GLenum);
             front_face "glFrontFace" (mode: val GLenum);
             polygon_mode "glPolygonMode" (face: val GLenum, mode: val GLenum);
@@ -104,24 +137,38 @@ macro_rules! for_each_gl_function {
             scissor "glScissor" (x: val GLint, y: val GLint, width: val GLsizei, height: val GLsizei);
             depth_func "glDepthFunc" (func: val GLenum);
             depth_mask "glDepthMask" (flag: val GLboolean);
+            alpha_func "glAlphaFunc" (func: val GLenum, reference: val GLclampf);
             blend_func "glBlendFunc" (sfactor: val GLenum, dfactor: val GLenum);
+            blend_func_separate "glBlendFuncSeparate" (sfactor_rgb: val GLenum, dfactor_rgb: val GLenum, sfactor_alpha: val GLenum, dfactor_alpha: val GLenum);
+            blend_equation "glBlendEquation" (mode: val GLenum);
+            blend_color "glBlendColor" (r: val GLclampf, g: val GLclampf, b: val GLclampf, a: val GLclampf);
+            logic_op "glLogicOp" (opcode: val GLenum);
+            draw_buffer "glDrawBuffer" (mode: val GLenum);
+            read_buffer "glReadBuffer" (mode: val GLenum);
             color_mask "glColorMask" (r: val GLboolean, g: val GLboolean, b: val GLboolean, a: val GLboolean);
             clear "glClear" (mask: val GLbitfield);
             clear_color "glClearColor" (r: val GLclampf, g: val GLclampf, b: val GLclampf, a: val GLclampf);
             clear_depth "glClearDepth" (depth: val GLclampd);
+            pixel_storei "glPixelStorei" (pname: val GLenum, param: val GLint);
+            pixel_storef "glPixelStoref" (pname: val GLenum, param: val GLfloat);
             read_pixels "glReadPixels" (x: val GLint, y: val GLint, width: val GLsizei, height: val GLsizei, format: val GLenum, ty: val GLenum, pixels: out [GLubyte]);
             flush "glFlush" ();
             finish "glFinish" ();
+            push_attrib "glPushAttrib" (mask: val GLbitfield);
+            pop_attrib "glPopAttrib" ();
             enable "glEnable" (cap: val GLenum);
             disable "glDisable" (cap: val GLenum);
             is_enabled "glIsEnabled" (cap: val GLenum) -> GLboolean;
             get_error "glGetError" () -> GLenum;
+            get_string "glGetString" (name: val GLenum) -> Option<String>;
             get_floatv "glGetFloatv" (pname: val GLenum, params: out [GLfloat]);
             get_doublev "glGetDoublev" (pname: val GLenum, params: out [GLdouble]);
             get_integerv "glGetIntegerv" (pname: val GLenum, params: out [GLint]);
             get_booleanv "glGetBooleanv" (pname: val GLenum, params: out [GLboolean]);
             get_lightfv "glGetLightfv" (light: val GLenum, pname: val GLenum, params: out [GLfloat]);
+            get_lightiv "glGetLightiv" (light: val GLenum, pname: val GLenum, params: out [GLint]);
             get_materialfv "glGetMaterialfv" (face: val GLenum, pname: val GLenum, params: out [GLfloat]);
+            get_materialiv "glGetMaterialiv" (face: val GLenum, pname: val GLenum, params: out [GLint]);
             get_clip_plane "glGetClipPlane" (plane: val GLenum, equation: out [GLdouble; 4]);
             glu_perspective "gluPerspective" (fovy: val GLdouble, aspect: val GLdouble, near: val GLdouble, far: val GLdouble);
             glu_look_at "gluLookAt" (eye_x: val GLdouble, eye_y: val GLdouble, eye_z: val GLdouble, center_x: val GLdouble, center_y: val GLdouble, center_z: val GLdouble, up_x: val GLdouble, up_y: val GLdouble, up_z: val GLdouble);
@@ -184,6 +231,16 @@ macro_rules! define_gl_trait {
             /// How many such calls there were (all of them, kept or not).
             fn unmodelled_count(&self) -> usize {
                 self.unmodelled_calls().len()
+            }
+
+            /// The bytes `glReadPixels(x, y, width, height, GL_RGBA, GL_UNSIGNED_BYTE, …)`
+            /// writes under the current pack modes (GL 1.5 section 4.3.2): not a GL call,
+            /// but what a caller sizing its buffer needs (replayers use it). The default
+            /// is the tightly packed size of GL's initial pack modes; minigl's context and
+            /// the Mesa backend answer from their pack state.
+            fn read_pixels_len(&mut self, width: GLsizei, height: GLsizei) -> usize {
+                $crate::api::pixels::read_pixels_len(&Default::default(), width, height)
+                    .unwrap_or(usize::MAX)
             }
         }
     };

@@ -9,18 +9,27 @@ use crate::math::Mat4;
 use crate::Gl;
 
 /// GL 1.5 Table 2.9: signed byte, short and int to [-1, 1] (`(2c + 1) / (2^b - 1)`),
-/// multiplied by the reciprocal in single precision as Mesa's conversion macros do.
+/// unsigned to [0, 1] (`c / (2^b - 1)`), computed as Mesa's conversion macros compute
+/// them (`BYTE_TO_FLOAT`, ...: single precision, except that the int forms multiply
+/// by a double reciprocal).
 fn byte_to_float(b: i8) -> f32 {
     (2.0 * f32::from(b) + 1.0) * (1.0 / 255.0)
 }
 fn short_to_float(s: i16) -> f32 {
     (2.0 * f32::from(s) + 1.0) * (1.0 / 65535.0)
 }
-fn int_to_float(i: i32) -> f32 {
-    ((2.0 * f64::from(i) + 1.0) / 4294967295.0) as f32
+pub(crate) fn int_to_float(i: i32) -> f32 {
+    // `(2.0F * i + 1.0F) * (1.0F / 4294967294.0)`: the sum in float, the product in double.
+    (f64::from(2.0 * i as f32 + 1.0) * (1.0 / 4294967294.0)) as f32
 }
 fn ubyte_to_float(u: u8) -> f32 {
     f32::from(u) / 255.0
+}
+fn ushort_to_float(u: u16) -> f32 {
+    f32::from(u) * (1.0 / 65535.0)
+}
+fn uint_to_float(u: u32) -> f32 {
+    (f64::from(u) * (1.0 / 4294967295.0)) as f32
 }
 
 fn mat_f64(m: &[f64; 16]) -> Mat4 {
@@ -60,11 +69,12 @@ impl Context {
 
     fn get_into<T: Copy>(
         &mut self,
+        function: &'static str,
         pname: GLenum,
         out: &mut [T],
         conv: impl Fn(&GetValue) -> Vec<T>,
     ) {
-        if let Some(v) = self.get_impl(pname) {
+        if let Some(v) = self.get_impl(pname, function) {
             Self::write_out(out, &conv(&v));
         }
     }
@@ -83,11 +93,25 @@ fn light_ints(pname: GLenum, p: &[i32]) -> Vec<f32> {
             | GL_LIGHT_MODEL_AMBIENT
     );
     p.iter()
-        .map(|&i| {
-            if colour {
-                ((2.0 * f64::from(i) + 1.0) / 4294967295.0) as f32
+        .map(|&i| if colour { int_to_float(i) } else { i as f32 })
+        .collect()
+}
+
+/// `glGetLightiv`/`glGetMaterialiv` values as Mesa converts them: colours by
+/// `FLOAT_TO_INT` (`(GLint)(2147483647.0 * c)`), other values truncated toward zero; a
+/// value out of `GLint`'s range gives -2^31 (what the conversion yields on x86-64).
+fn light_query_ints(v: &[f32], colour: bool) -> Vec<i32> {
+    v.iter()
+        .map(|&f| {
+            let x = if colour {
+                2147483647.0 * f64::from(f)
             } else {
-                i as f32
+                f64::from(f)
+            };
+            if x.is_nan() || x >= 2147483648.0 || x <= -2147483649.0 {
+                i32::MIN
+            } else {
+                x.trunc() as i32
             }
         })
         .collect()
@@ -99,6 +123,9 @@ impl Gl for Context {
     }
     fn unmodelled_count(&self) -> usize {
         self.unmodelled_count
+    }
+    fn read_pixels_len(&mut self, width: GLsizei, height: GLsizei) -> usize {
+        super::pixels::read_pixels_len(&self.state.pack, width, height).unwrap_or(usize::MAX)
     }
     fn begin(&mut self, mode: GLenum) {
         self.begin_impl(mode);
@@ -249,6 +276,103 @@ impl Gl for Context {
     fn color4ubv(&mut self, v: &[u8; 4]) {
         self.color4ub(v[0], v[1], v[2], v[3]);
     }
+    fn color3b(&mut self, r: i8, g: i8, b: i8) {
+        self.color_impl([byte_to_float(r), byte_to_float(g), byte_to_float(b), 1.0]);
+    }
+    fn color4b(&mut self, r: i8, g: i8, b: i8, a: i8) {
+        self.color_impl([r, g, b, a].map(byte_to_float));
+    }
+    fn color3s(&mut self, r: i16, g: i16, b: i16) {
+        self.color_impl([short_to_float(r), short_to_float(g), short_to_float(b), 1.0]);
+    }
+    fn color4s(&mut self, r: i16, g: i16, b: i16, a: i16) {
+        self.color_impl([r, g, b, a].map(short_to_float));
+    }
+    fn color3i(&mut self, r: i32, g: i32, b: i32) {
+        self.color_impl([int_to_float(r), int_to_float(g), int_to_float(b), 1.0]);
+    }
+    fn color4i(&mut self, r: i32, g: i32, b: i32, a: i32) {
+        self.color_impl([r, g, b, a].map(int_to_float));
+    }
+    fn color3us(&mut self, r: u16, g: u16, b: u16) {
+        self.color_impl([
+            ushort_to_float(r),
+            ushort_to_float(g),
+            ushort_to_float(b),
+            1.0,
+        ]);
+    }
+    fn color4us(&mut self, r: u16, g: u16, b: u16, a: u16) {
+        self.color_impl([r, g, b, a].map(ushort_to_float));
+    }
+    fn color3ui(&mut self, r: u32, g: u32, b: u32) {
+        self.color_impl([uint_to_float(r), uint_to_float(g), uint_to_float(b), 1.0]);
+    }
+    fn color4ui(&mut self, r: u32, g: u32, b: u32, a: u32) {
+        self.color_impl([r, g, b, a].map(uint_to_float));
+    }
+    fn color3bv(&mut self, v: &[i8; 3]) {
+        self.color3b(v[0], v[1], v[2]);
+    }
+    fn color4bv(&mut self, v: &[i8; 4]) {
+        self.color4b(v[0], v[1], v[2], v[3]);
+    }
+    fn color3sv(&mut self, v: &[i16; 3]) {
+        self.color3s(v[0], v[1], v[2]);
+    }
+    fn color4sv(&mut self, v: &[i16; 4]) {
+        self.color4s(v[0], v[1], v[2], v[3]);
+    }
+    fn color3iv(&mut self, v: &[i32; 3]) {
+        self.color3i(v[0], v[1], v[2]);
+    }
+    fn color4iv(&mut self, v: &[i32; 4]) {
+        self.color4i(v[0], v[1], v[2], v[3]);
+    }
+    fn color3usv(&mut self, v: &[u16; 3]) {
+        self.color3us(v[0], v[1], v[2]);
+    }
+    fn color4usv(&mut self, v: &[u16; 4]) {
+        self.color4us(v[0], v[1], v[2], v[3]);
+    }
+    fn color3uiv(&mut self, v: &[u32; 3]) {
+        self.color3ui(v[0], v[1], v[2]);
+    }
+    fn color4uiv(&mut self, v: &[u32; 4]) {
+        self.color4ui(v[0], v[1], v[2], v[3]);
+    }
+    fn edge_flag(&mut self, flag: GLboolean) {
+        // Allowed between Begin and End (GL 1.5 section 2.6.3); applies to the vertices
+        // that follow.
+        self.state.edge_flag = flag != 0;
+    }
+    fn edge_flagv(&mut self, flag: &[GLboolean; 1]) {
+        self.edge_flag(flag[0]);
+    }
+    fn rects(&mut self, x1: i16, y1: i16, x2: i16, y2: i16) {
+        self.rect_impl([x1, y1, x2, y2].map(f32::from));
+    }
+    fn recti(&mut self, x1: i32, y1: i32, x2: i32, y2: i32) {
+        self.rect_impl([x1, y1, x2, y2].map(|v| v as f32));
+    }
+    fn rectf(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) {
+        self.rect_impl([x1, y1, x2, y2]);
+    }
+    fn rectd(&mut self, x1: f64, y1: f64, x2: f64, y2: f64) {
+        self.rect_impl([x1, y1, x2, y2].map(|v| v as f32));
+    }
+    fn rectsv(&mut self, v1: &[i16; 2], v2: &[i16; 2]) {
+        self.rects(v1[0], v1[1], v2[0], v2[1]);
+    }
+    fn rectiv(&mut self, v1: &[i32; 2], v2: &[i32; 2]) {
+        self.recti(v1[0], v1[1], v2[0], v2[1]);
+    }
+    fn rectfv(&mut self, v1: &[f32; 2], v2: &[f32; 2]) {
+        self.rectf(v1[0], v1[1], v2[0], v2[1]);
+    }
+    fn rectdv(&mut self, v1: &[f64; 2], v2: &[f64; 2]) {
+        self.rectd(v1[0], v1[1], v2[0], v2[1]);
+    }
     fn matrix_mode(&mut self, mode: GLenum) {
         self.matrix_mode_impl(mode);
     }
@@ -378,6 +502,15 @@ impl Gl for Context {
     fn line_width(&mut self, width: f32) {
         self.line_width_impl(width);
     }
+    fn line_stipple(&mut self, factor: i32, pattern: u16) {
+        self.line_stipple_impl(factor, pattern);
+    }
+    fn polygon_stipple(&mut self, mask: &[u8; 128]) {
+        self.polygon_stipple_impl(mask);
+    }
+    fn get_polygon_stipple(&mut self, mask: &mut [u8; 128]) {
+        self.get_polygon_stipple_impl(mask);
+    }
     fn cull_face(&mut self, mode: GLenum) {
         self.cull_face_impl(mode);
     }
@@ -402,8 +535,35 @@ impl Gl for Context {
     fn depth_mask(&mut self, flag: GLboolean) {
         self.depth_mask_impl(flag);
     }
+    fn alpha_func(&mut self, func: GLenum, reference: f32) {
+        self.alpha_func_impl(func, reference);
+    }
     fn blend_func(&mut self, sfactor: GLenum, dfactor: GLenum) {
-        self.blend_func_impl(sfactor, dfactor);
+        self.blend_func_impl([sfactor, dfactor, sfactor, dfactor]);
+    }
+    fn blend_func_separate(
+        &mut self,
+        src_rgb: GLenum,
+        dst_rgb: GLenum,
+        src_a: GLenum,
+        dst_a: GLenum,
+    ) {
+        self.blend_func_impl([src_rgb, dst_rgb, src_a, dst_a]);
+    }
+    fn blend_equation(&mut self, mode: GLenum) {
+        self.blend_equation_impl(mode);
+    }
+    fn blend_color(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        self.blend_color_impl([r, g, b, a]);
+    }
+    fn logic_op(&mut self, opcode: GLenum) {
+        self.logic_op_impl(opcode);
+    }
+    fn draw_buffer(&mut self, mode: GLenum) {
+        self.draw_buffer_impl(mode);
+    }
+    fn read_buffer(&mut self, mode: GLenum) {
+        self.read_buffer_impl(mode);
     }
     fn color_mask(&mut self, r: GLboolean, g: GLboolean, b: GLboolean, a: GLboolean) {
         self.color_mask_impl(r, g, b, a);
@@ -416,6 +576,18 @@ impl Gl for Context {
     }
     fn clear_depth(&mut self, depth: f64) {
         self.clear_depth_impl(depth);
+    }
+    fn pixel_storei(&mut self, pname: GLenum, param: i32) {
+        self.pixel_store_impl(pname, param);
+    }
+    fn pixel_storef(&mut self, pname: GLenum, param: f32) {
+        // Mesa: glPixelStorei(pname, lroundf(param)), the long truncated to a GLint.
+        let rounded = if param.is_nan() || param.abs() >= 9.2e18 {
+            i64::MIN
+        } else {
+            param.round() as i64
+        };
+        self.pixel_store_impl(pname, rounded as i32);
     }
     fn read_pixels(
         &mut self,
@@ -436,6 +608,12 @@ impl Gl for Context {
     fn finish(&mut self) {
         self.inside_begin_end();
     }
+    fn push_attrib(&mut self, mask: GLbitfield) {
+        self.push_attrib_impl(mask);
+    }
+    fn pop_attrib(&mut self) {
+        self.pop_attrib_impl();
+    }
     fn enable(&mut self, cap: GLenum) {
         self.set_enabled(cap, true);
     }
@@ -448,21 +626,24 @@ impl Gl for Context {
     fn get_error(&mut self) -> GLenum {
         self.get_error_impl()
     }
+    fn get_string(&mut self, name: GLenum) -> Option<String> {
+        self.get_string_impl(name).map(str::to_string)
+    }
     fn get_floatv(&mut self, pname: GLenum, params: &mut [f32]) {
-        self.get_into(pname, params, |v| {
+        self.get_into("glGetFloatv", pname, params, |v| {
             v.floats().iter().map(|&f| f as f32).collect()
         });
     }
     fn get_doublev(&mut self, pname: GLenum, params: &mut [f64]) {
-        self.get_into(pname, params, |v| v.floats());
+        self.get_into("glGetDoublev", pname, params, |v| v.floats());
     }
     fn get_integerv(&mut self, pname: GLenum, params: &mut [i32]) {
-        self.get_into(pname, params, |v| {
+        self.get_into("glGetIntegerv", pname, params, |v| {
             v.ints().iter().map(|&i| i as i32).collect()
         });
     }
     fn get_booleanv(&mut self, pname: GLenum, params: &mut [GLboolean]) {
-        self.get_into(pname, params, |v| {
+        self.get_into("glGetBooleanv", pname, params, |v| {
             v.bools().iter().map(|&b| GLboolean::from(b)).collect()
         });
     }
@@ -474,6 +655,23 @@ impl Gl for Context {
     fn get_materialfv(&mut self, face: GLenum, pname: GLenum, params: &mut [f32]) {
         if let Some(v) = self.get_material_impl(face, pname) {
             Self::write_out(params, &v);
+        }
+    }
+    fn get_lightiv(&mut self, light: GLenum, pname: GLenum, params: &mut [i32]) {
+        if let Some(v) = self.get_light_impl(light, pname) {
+            let colour = matches!(pname, GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR);
+            Self::write_out(params, &light_query_ints(&v, colour));
+        }
+    }
+    fn get_materialiv(&mut self, face: GLenum, pname: GLenum, params: &mut [i32]) {
+        if let Some(v) = self.get_material_impl(face, pname) {
+            let ints: Vec<i32> = if matches!(pname, GL_SHININESS | GL_COLOR_INDEXES) {
+                // Mesa: lroundf, the long truncated to a GLint.
+                v.iter().map(|&f| f.round() as i64 as i32).collect()
+            } else {
+                light_query_ints(&v, true)
+            };
+            Self::write_out(params, &ints);
         }
     }
     fn get_clip_plane(&mut self, plane: GLenum, equation: &mut [f64; 4]) {

@@ -6,18 +6,25 @@
 //! - [`lighting`]: lights, light model, materials (section 2.14)
 //! - [`raster_state`]: rasterization and fragment state, `glClear` (chapters 3-4)
 //! - [`query`]: enables and `glGet*` (chapter 6)
+//! - [`attrib`]: the attribute stack (`glPushAttrib`, `glPopAttrib`)
+//! - [`pixels`]: pixel storage, draw and read buffers, `glReadPixels`, the stipple's transfer
+//! - [`strings`]: the strings of `glGetString`
 //! - [`resolve`]: GL state → the pipeline's per-draw inputs
 //! - [`rust_api`]: GL errors as `Result`, typed primitives, saving PNGs
 
+pub mod attrib;
 pub mod context;
 pub mod functions;
+pub mod get;
 mod gl_impl;
 pub mod lighting;
+pub mod pixels;
 pub mod query;
 pub mod raster_state;
 pub mod resolve;
 pub mod rust_api;
 pub mod state;
+pub mod strings;
 pub mod transform;
 
 pub use context::{Context, ContextError, Unmodelled, UnmodelledPolicy, MAX_UNMODELLED_KEPT};

@@ -4,27 +4,42 @@
 
 use super::context::Context;
 use super::lighting::light_index;
-use super::state::{MAX_CLIP_PLANES, MAX_LIGHTS, MAX_STACK_DEPTH};
 use super::transform::clip_plane_index;
-use crate::framebuffer::MAX_VIEWPORT_DIM;
 use crate::gl::*;
-use crate::pipeline::setup::SUBPIXEL_BITS;
 
 /// Capabilities GL 1.x defines that minigl does not model. Enabling one is reported by
 /// [`Context::unmodelled`]; disabling one (their initial state) is harmless.
-const UNMODELLED_CAPS: &[GLenum] = &[
-    GL_POINT_SMOOTH,
-    GL_LINE_SMOOTH,
-    GL_LINE_STIPPLE,
-    GL_POLYGON_STIPPLE,
+pub(crate) const UNMODELLED_CAPS: &[GLenum] = &[
     GL_FOG,
     GL_STENCIL_TEST,
-    GL_ALPHA_TEST,
-    GL_LOGIC_OP,
-    GL_COLOR_LOGIC_OP,
     GL_TEXTURE_1D,
     GL_TEXTURE_2D,
+    GL_TEXTURE_3D,
+    GL_TEXTURE_CUBE_MAP,
+    GL_TEXTURE_GEN_S,
+    GL_TEXTURE_GEN_T,
+    GL_TEXTURE_GEN_R,
+    GL_TEXTURE_GEN_Q,
+    GL_COLOR_SUM,
     GL_AUTO_NORMAL,
+    GL_MAP1_COLOR_4,
+    GL_MAP1_INDEX,
+    GL_MAP1_NORMAL,
+    GL_MAP1_TEXTURE_COORD_1,
+    GL_MAP1_TEXTURE_COORD_2,
+    GL_MAP1_TEXTURE_COORD_3,
+    GL_MAP1_TEXTURE_COORD_4,
+    GL_MAP1_VERTEX_3,
+    GL_MAP1_VERTEX_4,
+    GL_MAP2_COLOR_4,
+    GL_MAP2_INDEX,
+    GL_MAP2_NORMAL,
+    GL_MAP2_TEXTURE_COORD_1,
+    GL_MAP2_TEXTURE_COORD_2,
+    GL_MAP2_TEXTURE_COORD_3,
+    GL_MAP2_TEXTURE_COORD_4,
+    GL_MAP2_VERTEX_3,
+    GL_MAP2_VERTEX_4,
 ];
 
 /// The value of a `glGet` query before conversion to the caller's type.
@@ -41,6 +56,18 @@ pub enum GetValue {
 }
 
 impl GetValue {
+    /// Number of values.
+    pub fn len(&self) -> usize {
+        match self {
+            GetValue::Bool(v) => v.len(),
+            GetValue::Int(v) => v.len(),
+            GetValue::Float(v) | GetValue::Normalized(v) => v.len(),
+        }
+    }
+    /// Whether there are no values.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
     /// As floats.
     pub fn floats(&self) -> Vec<f64> {
         match self {
@@ -81,32 +108,12 @@ fn normalized_to_int(f: f64) -> i64 {
     }
 }
 
-/// Whether `format` names a buffer `glReadPixels` can read, as Mesa decides it: a colour
-/// format (pixel formats, the legacy component counts 1-4 and internal formats), or a
-/// depth or stencil format.
-fn reads_a_buffer(format: GLenum) -> bool {
-    matches!(format,
-        1..=4
-        | 0x1901..=0x190A // stencil, depth, red, green, blue, alpha, RGB, RGBA, luminance(-alpha)
-        | 0x2A10 // GL_R3_G3_B2
-        | 0x803B..=0x805B // sized alpha/luminance/intensity/RGB/RGBA formats, GL_INTENSITY
-        | 0x80E0 | 0x80E1 // GL_BGR, GL_BGRA
-        | 0x81A5..=0x81A7 // GL_DEPTH_COMPONENT16/24/32
-        | 0x84F9 // GL_DEPTH_STENCIL
-        | 0x8227..=0x823C // GL_RG, GL_RG_INTEGER, sized R/RG formats
-        | 0x8D94..=0x8D9D) // integer colour formats
-}
-
 fn round_to_int(f: f64) -> i64 {
     if f.is_nan() {
         0
     } else {
         f.round().clamp(i32::MIN as f64, i32::MAX as f64) as i64
     }
-}
-
-fn floats(v: &[f32]) -> Vec<f64> {
-    v.iter().map(|&f| f64::from(f)).collect()
 }
 
 impl Context {
@@ -120,7 +127,21 @@ impl Context {
             GL_DEPTH_TEST => &mut st.depth_test,
             GL_NORMALIZE => &mut st.lighting.normalize,
             GL_RESCALE_NORMAL => &mut st.lighting.rescale_normal,
-            GL_BLEND => &mut st.blend,
+            GL_BLEND => &mut st.color_ops.blend,
+            GL_ALPHA_TEST => &mut st.color_ops.alpha_test,
+            GL_COLOR_LOGIC_OP => &mut st.color_ops.logic_op_enabled,
+            // Colour-index mode's logic op: stored, no effect on an RGBA framebuffer.
+            GL_INDEX_LOGIC_OP => &mut st.color_ops.index_logic_op,
+            GL_POINT_SMOOTH => &mut st.point_smooth,
+            GL_LINE_SMOOTH => &mut st.line_smooth,
+            GL_LINE_STIPPLE => &mut st.stipple.line_enabled,
+            GL_POLYGON_STIPPLE => &mut st.stipple.polygon_enabled,
+            // Multisampling (GL 1.3): without multisample buffers (GL_SAMPLE_BUFFERS 0)
+            // these change no pixel (GL 1.5 section 3.2.1); stored.
+            GL_MULTISAMPLE => &mut st.multisample[0],
+            GL_SAMPLE_ALPHA_TO_COVERAGE => &mut st.multisample[1],
+            GL_SAMPLE_ALPHA_TO_ONE => &mut st.multisample[2],
+            GL_SAMPLE_COVERAGE => &mut st.multisample[3],
             GL_SCISSOR_TEST => &mut st.scissor_enabled,
             GL_DITHER => &mut st.dither,
             GL_POLYGON_OFFSET_POINT => &mut st.offset_enabled[0],
@@ -193,79 +214,8 @@ impl Context {
         std::mem::replace(&mut self.error, GL_NO_ERROR)
     }
 
-    /// The value of `glGet*v(pname)`, or `None` (and `GL_INVALID_ENUM`) for an unknown name.
-    pub(crate) fn get_impl(&mut self, pname: GLenum) -> Option<GetValue> {
-        if self.inside_begin_end() {
-            return None;
-        }
-        let st = &self.state;
-        let e = |v: GLenum| GetValue::Int(vec![i64::from(v)]);
-        let i = |v: i64| GetValue::Int(vec![v]);
-        let v = match pname {
-            GL_MODELVIEW_MATRIX => GetValue::Float(floats(st.modelview())),
-            GL_PROJECTION_MATRIX => GetValue::Float(floats(st.projection())),
-            GL_CURRENT_COLOR => GetValue::Normalized(floats(&st.color)),
-            GL_CURRENT_NORMAL => GetValue::Normalized(floats(&st.normal)),
-            GL_VIEWPORT => GetValue::Int(st.viewport.iter().map(|&v| i64::from(v)).collect()),
-            GL_SCISSOR_BOX => GetValue::Int(st.scissor.iter().map(|&v| i64::from(v)).collect()),
-            GL_DEPTH_RANGE => GetValue::Normalized(st.depth_range.to_vec()),
-            GL_COLOR_CLEAR_VALUE => GetValue::Normalized(floats(&st.clear_color)),
-            GL_DEPTH_CLEAR_VALUE => GetValue::Normalized(vec![st.clear_depth]),
-            GL_COLOR_WRITEMASK => GetValue::Bool(st.color_mask.to_vec()),
-            GL_DEPTH_WRITEMASK => GetValue::Bool(vec![st.depth_mask]),
-            GL_LIGHT_MODEL_AMBIENT => GetValue::Normalized(floats(&st.lighting.model_ambient)),
-            GL_LIGHT_MODEL_LOCAL_VIEWER => GetValue::Bool(vec![st.lighting.local_viewer]),
-            GL_LIGHT_MODEL_TWO_SIDE => GetValue::Bool(vec![st.lighting.two_side]),
-            GL_LIGHT_MODEL_COLOR_CONTROL => e(if st.lighting.separate_specular {
-                GL_SEPARATE_SPECULAR_COLOR
-            } else {
-                GL_SINGLE_COLOR
-            }),
-            GL_POLYGON_MODE => {
-                GetValue::Int(st.polygon_mode.iter().map(|&m| i64::from(m)).collect())
-            }
-            GL_POINT_SIZE => GetValue::Float(vec![f64::from(st.point_size)]),
-            GL_LINE_WIDTH => GetValue::Float(vec![f64::from(st.line_width)]),
-            GL_POLYGON_OFFSET_FACTOR => GetValue::Float(vec![f64::from(st.polygon_offset[0])]),
-            GL_POLYGON_OFFSET_UNITS => GetValue::Float(vec![f64::from(st.polygon_offset[1])]),
-            GL_CULL_FACE_MODE => e(st.cull_mode),
-            GL_FRONT_FACE => e(st.front_face),
-            GL_SHADE_MODEL => e(st.shade_model),
-            GL_COLOR_MATERIAL_FACE => e(st.lighting.color_material_face),
-            GL_COLOR_MATERIAL_PARAMETER => e(st.lighting.color_material_mode),
-            GL_DEPTH_FUNC => e(st.depth_func),
-            GL_MATRIX_MODE => e(st.matrix_mode),
-            GL_BLEND_SRC => e(st.blend_func[0]),
-            GL_BLEND_DST => e(st.blend_func[1]),
-            GL_PERSPECTIVE_CORRECTION_HINT => e(st.perspective_hint),
-            GL_MODELVIEW_STACK_DEPTH => i(st.modelview.len() as i64),
-            GL_PROJECTION_STACK_DEPTH => i(st.projection.len() as i64),
-            GL_MAX_LIGHTS => i(MAX_LIGHTS as i64),
-            GL_MAX_CLIP_PLANES => i(MAX_CLIP_PLANES as i64),
-            GL_MAX_MODELVIEW_STACK_DEPTH | GL_MAX_PROJECTION_STACK_DEPTH => {
-                i(MAX_STACK_DEPTH as i64)
-            }
-            GL_MAX_VIEWPORT_DIMS => GetValue::Int(vec![i64::from(MAX_VIEWPORT_DIM); 2]),
-            GL_SUBPIXEL_BITS => i(i64::from(SUBPIXEL_BITS)),
-            GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => i(8),
-            GL_DEPTH_BITS => i(24),
-            GL_POINT_SIZE_RANGE | GL_LINE_WIDTH_RANGE => GetValue::Float(vec![1.0, 255.0]),
-            _ => {
-                // Capabilities are queryable through glGet too (GL 1.5 section 6.1.1).
-                let on = self.is_enabled_query(pname);
-                match on {
-                    Some(b) => GetValue::Bool(vec![b]),
-                    None => {
-                        self.set_error(GL_INVALID_ENUM);
-                        return None;
-                    }
-                }
-            }
-        };
-        Some(v)
-    }
-
-    fn is_enabled_query(&mut self, cap: GLenum) -> Option<bool> {
+    /// Whether capability `cap` is enabled, `None` for a name that is no capability.
+    pub(crate) fn is_enabled_query(&mut self, cap: GLenum) -> Option<bool> {
         if UNMODELLED_CAPS.contains(&cap) {
             return Some(self.unmodelled_caps.contains(&cap));
         }
@@ -338,79 +288,6 @@ impl Context {
             None => {
                 self.set_error(GL_INVALID_ENUM);
                 None
-            }
-        }
-    }
-
-    /// `glReadPixels` for `GL_RGBA`/`GL_UNSIGNED_BYTE` into `out` (rows bottom first, packed).
-    /// Pixels outside the window read as zero.
-    #[allow(clippy::too_many_arguments)]
-    pub(crate) fn read_pixels_impl(
-        &mut self,
-        x: i32,
-        y: i32,
-        w: i32,
-        h: i32,
-        format: GLenum,
-        ty: GLenum,
-        out: &mut [u8],
-    ) {
-        if self.inside_begin_end() {
-            return;
-        }
-        if w < 0 || h < 0 {
-            self.set_error(GL_INVALID_VALUE);
-            return;
-        }
-        // Mesa first looks for the buffer the format reads (colour, depth or stencil):
-        // a format naming none is GL_INVALID_OPERATION ("no read buffer"), where GL 1.5
-        // section 4.3.2 would say GL_INVALID_ENUM. Then an invalid type, or a colour
-        // format that is not a pixel format (e.g. the legacy component count 4), is
-        // GL_INVALID_ENUM. minigl reports what Mesa reports.
-        if !reads_a_buffer(format) {
-            self.set_error(GL_INVALID_OPERATION);
-            return;
-        }
-        let pixel_formats = [
-            GL_RGBA, GL_RGB, 0x1903, 0x1904, 0x1905, 0x1906, 0x1909, 0x190A, 0x80E0, 0x80E1,
-            0x1902, 0x1901, 0x84F9,
-        ];
-        let types = [
-            GL_UNSIGNED_BYTE,
-            GL_BYTE,
-            GL_SHORT,
-            GL_UNSIGNED_SHORT,
-            GL_INT,
-            GL_UNSIGNED_INT,
-            GL_FLOAT,
-        ];
-        if !types.contains(&ty) || !pixel_formats.contains(&format) {
-            self.set_error(GL_INVALID_ENUM);
-            return;
-        }
-        if format != GL_RGBA || ty != GL_UNSIGNED_BYTE {
-            self.set_unmodelled(
-                "glReadPixels",
-                "formats other than GL_RGBA/GL_UNSIGNED_BYTE".into(),
-            );
-            return;
-        }
-        let need = w as usize * h as usize * 4;
-        if out.len() < need {
-            self.set_error(GL_INVALID_VALUE);
-            return;
-        }
-        let (fw, fh) = (i64::from(self.fb.width), i64::from(self.fb.height));
-        for row in 0..h as i64 {
-            for col in 0..w as i64 {
-                let (sx, sy) = (i64::from(x) + col, i64::from(y) + row);
-                let o = ((row * w as i64 + col) * 4) as usize;
-                if (0..fw).contains(&sx) && (0..fh).contains(&sy) {
-                    let s = ((sy * fw + sx) * 4) as usize;
-                    out[o..o + 4].copy_from_slice(&self.fb.color[s..s + 4]);
-                } else {
-                    out[o..o + 4].fill(0);
-                }
             }
         }
     }

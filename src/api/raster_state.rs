@@ -3,6 +3,7 @@
 //! blending, masks and clears.
 
 use super::context::Context;
+use super::state::HINT_TARGETS;
 use crate::framebuffer::DEPTH_MAX;
 use crate::gl::*;
 use crate::pipeline::fragment::{color_to_u8, color_write_mask, Factor};
@@ -101,21 +102,74 @@ impl Context {
         });
     }
 
+    /// `glHint` for every GL 1.x target (GL 1.5 Table 5.7). Hints change no pixel:
+    /// minigl, like Mesa's llvmpipe, renders the same way whatever they say (section 5.6).
     pub(crate) fn hint_impl(&mut self, target: GLenum, mode: GLenum) {
         self.set_state(|c| {
             if !matches!(mode, GL_DONT_CARE | GL_FASTEST | GL_NICEST) {
                 return Err(GL_INVALID_ENUM);
             }
-            match target {
-                GL_PERSPECTIVE_CORRECTION_HINT => c.state.perspective_hint = mode,
-                GL_POINT_SMOOTH_HINT
-                | GL_LINE_SMOOTH_HINT
-                | GL_POLYGON_SMOOTH_HINT
-                | GL_FOG_HINT => {
-                    c.state.other_hints[(target - GL_POINT_SMOOTH_HINT) as usize] = mode
-                }
-                _ => return Err(GL_INVALID_ENUM),
+            let i = HINT_TARGETS
+                .iter()
+                .position(|&t| t == target)
+                .ok_or(GL_INVALID_ENUM)?;
+            c.state.hints[i] = mode;
+            Ok(())
+        });
+    }
+
+    /// `glLineStipple` (GL 1.5 section 3.4.2): the factor is clamped to [1, 256].
+    pub(crate) fn line_stipple_impl(&mut self, factor: i32, pattern: u16) {
+        self.set_state(|c| {
+            c.state.stipple.line_factor = factor.clamp(1, 256);
+            c.state.stipple.line_pattern = pattern;
+            Ok(())
+        });
+    }
+
+    /// `glAlphaFunc` (GL 1.5 section 4.1.4): the reference is kept as given and clamped
+    /// to [0, 1] where it is used, as Mesa keeps it.
+    pub(crate) fn alpha_func_impl(&mut self, func: GLenum, reference: f32) {
+        self.set_state(|c| {
+            if !(GL_NEVER..=GL_ALWAYS).contains(&func) {
+                return Err(GL_INVALID_ENUM);
             }
+            c.state.color_ops.alpha_func = func;
+            c.state.color_ops.alpha_ref = reference;
+            Ok(())
+        });
+    }
+
+    /// `glBlendEquation` (GL 1.5 section 4.1.7): `GL_FUNC_ADD`, `GL_FUNC_SUBTRACT`,
+    /// `GL_FUNC_REVERSE_SUBTRACT`, `GL_MIN`, `GL_MAX`.
+    pub(crate) fn blend_equation_impl(&mut self, mode: GLenum) {
+        self.set_state(|c| {
+            if !matches!(
+                mode,
+                GL_FUNC_ADD | GL_FUNC_SUBTRACT | GL_FUNC_REVERSE_SUBTRACT | GL_MIN | GL_MAX
+            ) {
+                return Err(GL_INVALID_ENUM);
+            }
+            c.state.color_ops.blend_equation = mode;
+            Ok(())
+        });
+    }
+
+    /// `glBlendColor` (GL 1.5 section 4.1.7): kept as given, clamped where used.
+    pub(crate) fn blend_color_impl(&mut self, color: [f32; 4]) {
+        self.set_state(|c| {
+            c.state.color_ops.blend_color = color;
+            Ok(())
+        });
+    }
+
+    /// `glLogicOp` (GL 1.5 section 4.1.10, Table 4.5).
+    pub(crate) fn logic_op_impl(&mut self, opcode: GLenum) {
+        self.set_state(|c| {
+            if !(GL_CLEAR..=GL_SET).contains(&opcode) {
+                return Err(GL_INVALID_ENUM);
+            }
+            c.state.color_ops.logic_op = opcode;
             Ok(())
         });
     }
@@ -147,24 +201,31 @@ impl Context {
         });
     }
 
-    /// `glBlendFunc` with the GL 1.1 factors; Mesa also accepts `GL_SRC_ALPHA_SATURATE`
-    /// as the destination factor (GL 4.x Table 17.2), and minigl follows it.
-    pub(crate) fn blend_func_impl(&mut self, src: GLenum, dst: GLenum) {
+    /// `glBlendFunc` and `glBlendFuncSeparate` (GL 1.5 section 4.1.7, Table 4.1), as
+    /// source RGB, destination RGB, source alpha, destination alpha: the GL 1.4 factors,
+    /// `GL_SRC_ALPHA_SATURATE` also as a destination factor (as Mesa's GL 4.5
+    /// compatibility context accepts it, GL 4.x Table 17.2). The dual-source factors of
+    /// GL 3.3 are outside the modelled subset.
+    pub(crate) fn blend_func_impl(&mut self, factors: [GLenum; 4]) {
+        let function = if factors[0] == factors[2] && factors[1] == factors[3] {
+            "glBlendFunc"
+        } else {
+            "glBlendFuncSeparate"
+        };
         self.set_state(|c| {
-            let known = |e| Factor::from_gl(e, true).is_some();
-            let constant = |e| (0x8001..=0x8004).contains(&e);
-            if (constant(src) || constant(dst))
-                && (known(src) || constant(src))
-                && (known(dst) || constant(dst))
+            let dual = |e| matches!(e, 0x88F9..=0x88FB | GL_SRC1_ALPHA);
+            if factors
+                .iter()
+                .all(|&f| Factor::from_gl(f).is_some() || dual(f))
             {
-                c.set_unmodelled("glBlendFunc", "constant colour blend factors".into());
+                if factors.iter().any(|&f| dual(f)) {
+                    c.set_unmodelled(function, "dual-source blend factors".into());
+                    return Ok(());
+                }
+                c.state.color_ops.blend_func = factors;
                 return Ok(());
             }
-            if !known(src) || !known(dst) {
-                return Err(GL_INVALID_ENUM);
-            }
-            c.state.blend_func = [src, dst];
-            Ok(())
+            Err(GL_INVALID_ENUM)
         });
     }
 
@@ -214,7 +275,7 @@ impl Context {
             return;
         }
         let w = self.fb.width as usize;
-        if mask & GL_COLOR_BUFFER_BIT != 0 {
+        if mask & GL_COLOR_BUFFER_BIT != 0 && self.state.draw_buffer != GL_NONE {
             let cc = self.state.clear_color.map(color_to_u8);
             let value = u32::from_le_bytes(cc);
             let cm = color_write_mask(self.state.color_mask);

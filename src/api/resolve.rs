@@ -5,7 +5,10 @@ use super::context::Context;
 use crate::gl::*;
 use crate::math::{self, invert};
 use crate::pipeline::clip::ClipPlanes;
-use crate::pipeline::fragment::{color_write_mask, BlendFunc, Factor};
+use crate::pipeline::fragment::{
+    blend_color_to_u8, color_to_unorm8, color_write_mask, AlphaTest, BlendEq, BlendFunc, ColorOp,
+    Equation, Factor, FragmentOps, Ops,
+};
 use crate::pipeline::lighting::LightSetup;
 use crate::pipeline::vertex::VertexSetup;
 use crate::pipeline::{DepthMode, DrawState, FillMode, Shading};
@@ -63,6 +66,46 @@ impl Context {
         }
     }
 
+    /// The fragment operations of a draw (GL 1.5 sections 4.1.4-4.1.10): the cheapest
+    /// implementation that covers the state.
+    fn resolve_ops(&self) -> Ops {
+        let c = &self.state.color_ops;
+        let clamp = |v: f32| if v >= 0.0 { v.min(1.0) } else { 0.0 };
+        let alpha = c.alpha_test.then(|| AlphaTest {
+            func: c.alpha_func,
+            reference: color_to_unorm8(clamp(c.alpha_ref)),
+        });
+        let factor = |i: usize| Factor::from_gl(c.blend_func[i]).unwrap_or(Factor::One);
+        let blend = BlendEq {
+            rgb: [factor(0), factor(1)],
+            alpha: [factor(2), factor(3)],
+            equation: Equation::from_gl(c.blend_equation).unwrap_or(Equation::Add),
+            constant: c.blend_color.map(blend_color_to_u8),
+        };
+        let op = if c.logic_op_enabled {
+            // The logic op takes the place of blending (GL 1.5 section 4.1.10).
+            ColorOp::Logic(c.logic_op)
+        } else if c.blend {
+            ColorOp::Blend(blend)
+        } else {
+            ColorOp::Replace
+        };
+        match (alpha, op) {
+            (None, ColorOp::Replace) => Ops::Replace,
+            (None, ColorOp::Blend(b))
+                if b.equation == Equation::Add
+                    && b.rgb == b.alpha
+                    && !b.rgb.iter().any(|f| f.is_constant()) =>
+            {
+                Ops::Blend(BlendFunc {
+                    src: b.rgb[0],
+                    dst: b.rgb[1],
+                })
+            }
+            _ => Ops::General(FragmentOps { alpha, op }),
+        }
+    }
+
     /// The raster and fragment stages' state for one draw.
     pub(crate) fn draw_state(&self) -> DrawState {
         let st = &self.state;
@@ -108,10 +151,8 @@ impl Context {
         };
         let offset =
             |i: usize| st.offset_enabled[i].then_some((st.polygon_offset[0], st.polygon_offset[1]));
-        let blend = st.blend.then(|| BlendFunc {
-            src: Factor::from_gl(st.blend_func[0], true).unwrap_or(Factor::One),
-            dst: Factor::from_gl(st.blend_func[1], true).unwrap_or(Factor::Zero),
-        });
+        let ops = self.resolve_ops();
+        let stipple = &st.stipple;
         DrawState {
             vp_scale,
             vp_translate,
@@ -134,12 +175,24 @@ impl Context {
                 DepthMode::Off
             },
             depth_write: st.depth_mask,
-            blend,
-            color_mask: color_write_mask(st.color_mask),
+            ops,
+            // GL_NONE as the draw buffer writes no colour (GL 1.5 section 4.2.1).
+            color_mask: if st.draw_buffer == GL_NONE {
+                0
+            } else {
+                color_write_mask(st.color_mask)
+            },
             // Sizes are clamped to the implementation's range (GL 1.5 sections 3.3, 3.4;
             // `GL_POINT_SIZE_RANGE`, `GL_LINE_WIDTH_RANGE`).
             point_size: st.point_size.clamp(MIN_SIZE, MAX_SIZE),
             line_width: st.line_width.clamp(MIN_SIZE, MAX_SIZE),
+            // Mesa leaves stippling off for an all-ones pattern (st_atom_rasterizer.c),
+            // which draws the same pixels.
+            line_stipple: (stipple.line_enabled && stipple.line_pattern != 0xFFFF)
+                .then_some((stipple.line_factor as u32, stipple.line_pattern)),
+            polygon_stipple: stipple.polygon_enabled.then_some(stipple.polygon),
+            line_smooth: st.line_smooth,
+            point_smooth: st.point_smooth,
             lights: (shading == Shading::Phong)
                 .then(|| LightSetup::new(&st.lighting, &st.lighting.material)),
             threads: self.threads,

@@ -119,6 +119,97 @@ pub struct LightingState {
     pub rescale_normal: bool,
 }
 
+/// Depth of the attribute stack (`GL_MAX_ATTRIB_STACK_DEPTH`, Mesa's 16, GL's minimum).
+pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
+
+/// The targets of `glHint` (GL 1.5 Table 5.7), in the order of [`State::hints`].
+pub const HINT_TARGETS: [GLenum; 7] = [
+    GL_PERSPECTIVE_CORRECTION_HINT,
+    GL_POINT_SMOOTH_HINT,
+    GL_LINE_SMOOTH_HINT,
+    GL_POLYGON_SMOOTH_HINT,
+    GL_FOG_HINT,
+    GL_GENERATE_MIPMAP_HINT,
+    GL_TEXTURE_COMPRESSION_HINT,
+];
+
+/// Line and polygon stipple (GL 1.5 sections 3.4.2 and 3.5.2).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StippleState {
+    /// `GL_LINE_STIPPLE` enabled.
+    pub line_enabled: bool,
+    /// `GL_LINE_STIPPLE_REPEAT`, 1..=256.
+    pub line_factor: i32,
+    /// `GL_LINE_STIPPLE_PATTERN`.
+    pub line_pattern: u16,
+    /// `GL_POLYGON_STIPPLE` enabled.
+    pub polygon_enabled: bool,
+    /// The 32×32 polygon stipple, row 0 the bottom row of each 32×32 window tile; bit
+    /// `x` of a row is window column `x mod 32`.
+    pub polygon: [u32; 32],
+}
+
+/// Pixel storage modes of one direction, packing or unpacking (GL 1.5 Table 3.1).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PixelStore {
+    /// `*_SWAP_BYTES`.
+    pub swap_bytes: bool,
+    /// `*_LSB_FIRST`.
+    pub lsb_first: bool,
+    /// `*_ROW_LENGTH` (0: the image's width).
+    pub row_length: i32,
+    /// `*_SKIP_ROWS`.
+    pub skip_rows: i32,
+    /// `*_SKIP_PIXELS`.
+    pub skip_pixels: i32,
+    /// `*_ALIGNMENT`: 1, 2, 4 or 8.
+    pub alignment: i32,
+    /// `*_IMAGE_HEIGHT` (3D images, GL 1.2).
+    pub image_height: i32,
+    /// `*_SKIP_IMAGES` (3D images, GL 1.2).
+    pub skip_images: i32,
+}
+
+impl Default for PixelStore {
+    fn default() -> Self {
+        PixelStore {
+            swap_bytes: false,
+            lsb_first: false,
+            row_length: 0,
+            skip_rows: 0,
+            skip_pixels: 0,
+            alignment: 4,
+            image_height: 0,
+            skip_images: 0,
+        }
+    }
+}
+
+/// Blending, alpha test and logic op (GL 1.5 sections 4.1.4, 4.1.7, 4.1.10).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ColorOpState {
+    /// `GL_ALPHA_TEST` enabled.
+    pub alpha_test: bool,
+    /// `GL_ALPHA_TEST_FUNC`.
+    pub alpha_func: GLenum,
+    /// `GL_ALPHA_TEST_REF` as given (it is clamped to [0, 1] when used and read).
+    pub alpha_ref: f32,
+    /// `GL_BLEND` enabled.
+    pub blend: bool,
+    /// `GL_BLEND_SRC_RGB`, `GL_BLEND_DST_RGB`, `GL_BLEND_SRC_ALPHA`, `GL_BLEND_DST_ALPHA`.
+    pub blend_func: [GLenum; 4],
+    /// `GL_BLEND_EQUATION`.
+    pub blend_equation: GLenum,
+    /// `GL_BLEND_COLOR` as given (clamped when used and read).
+    pub blend_color: [f32; 4],
+    /// `GL_COLOR_LOGIC_OP` enabled.
+    pub logic_op_enabled: bool,
+    /// `GL_INDEX_LOGIC_OP` enabled (colour-index mode only: it changes no pixel here).
+    pub index_logic_op: bool,
+    /// `GL_LOGIC_OP_MODE`.
+    pub logic_op: GLenum,
+}
+
 /// The whole modelled GL state.
 #[derive(Clone, Debug)]
 pub struct State {
@@ -156,10 +247,16 @@ pub struct State {
     pub polygon_offset: [f32; 2],
     /// `GL_POLYGON_OFFSET_POINT`, `_LINE`, `_FILL` enabled.
     pub offset_enabled: [bool; 3],
-    /// `GL_PERSPECTIVE_CORRECTION_HINT`.
-    pub perspective_hint: GLenum,
-    /// Other hint targets GL accepts: point, line, polygon smooth, fog.
-    pub other_hints: [GLenum; 4],
+    /// `glHint` modes, for the targets of [`HINT_TARGETS`] in order.
+    pub hints: [GLenum; HINT_TARGETS.len()],
+    /// `GL_POINT_SMOOTH` enabled.
+    pub point_smooth: bool,
+    /// `GL_LINE_SMOOTH` enabled.
+    pub line_smooth: bool,
+    /// Line and polygon stipple.
+    pub stipple: StippleState,
+    /// `GL_EDGE_FLAG`: the current edge flag.
+    pub edge_flag: bool,
     /// `GL_SCISSOR_TEST` enabled.
     pub scissor_enabled: bool,
     /// `GL_SCISSOR_BOX`.
@@ -170,10 +267,8 @@ pub struct State {
     pub depth_func: GLenum,
     /// `GL_DEPTH_WRITEMASK`.
     pub depth_mask: bool,
-    /// `GL_BLEND` enabled.
-    pub blend: bool,
-    /// `GL_BLEND_SRC`, `GL_BLEND_DST`.
-    pub blend_func: [GLenum; 2],
+    /// Alpha test, blending and logic op.
+    pub color_ops: ColorOpState,
     /// `GL_COLOR_WRITEMASK`.
     pub color_mask: [bool; 4],
     /// `GL_COLOR_CLEAR_VALUE` (clamped).
@@ -188,6 +283,17 @@ pub struct State {
     pub dither: bool,
     /// `GL_POLYGON_SMOOTH` (stored; it changes no pixel, as on Mesa).
     pub polygon_smooth: bool,
+    /// `GL_MULTISAMPLE`, `GL_SAMPLE_ALPHA_TO_COVERAGE`, `GL_SAMPLE_ALPHA_TO_ONE`,
+    /// `GL_SAMPLE_COVERAGE` (stored: the framebuffer has no multisample buffer).
+    pub multisample: [bool; 4],
+    /// `GL_DRAW_BUFFER`.
+    pub draw_buffer: GLenum,
+    /// `GL_READ_BUFFER`.
+    pub read_buffer: GLenum,
+    /// `GL_PACK_*` (client state: `glReadPixels`, `glGetPolygonStipple`).
+    pub pack: PixelStore,
+    /// `GL_UNPACK_*` (client state: `glPolygonStipple`).
+    pub unpack: PixelStore,
 }
 
 impl State {
@@ -225,15 +331,34 @@ impl State {
             polygon_mode: [GL_FILL, GL_FILL],
             polygon_offset: [0.0, 0.0],
             offset_enabled: [false; 3],
-            perspective_hint: GL_DONT_CARE,
-            other_hints: [GL_DONT_CARE; 4],
+            hints: [GL_DONT_CARE; HINT_TARGETS.len()],
+            point_smooth: false,
+            line_smooth: false,
+            stipple: StippleState {
+                line_enabled: false,
+                line_factor: 1,
+                line_pattern: 0xFFFF,
+                polygon_enabled: false,
+                polygon: [u32::MAX; 32],
+            },
+            edge_flag: true,
             scissor_enabled: false,
             scissor: [0, 0, width as i32, height as i32],
             depth_test: false,
             depth_func: GL_LESS,
             depth_mask: true,
-            blend: false,
-            blend_func: [GL_ONE, GL_ZERO],
+            color_ops: ColorOpState {
+                alpha_test: false,
+                alpha_func: GL_ALWAYS,
+                alpha_ref: 0.0,
+                blend: false,
+                blend_func: [GL_ONE, GL_ZERO, GL_ONE, GL_ZERO],
+                blend_equation: GL_FUNC_ADD,
+                blend_color: [0.0; 4],
+                logic_op_enabled: false,
+                index_logic_op: false,
+                logic_op: GL_COPY,
+            },
             color_mask: [true; 4],
             clear_color: [0.0; 4],
             clear_depth: 1.0,
@@ -241,6 +366,12 @@ impl State {
             clip_enabled: [false; MAX_CLIP_PLANES],
             dither: true,
             polygon_smooth: false,
+            // A single-buffered offscreen framebuffer, as OSMesa's: front is the buffer.
+            multisample: [true, false, false, false],
+            draw_buffer: GL_FRONT,
+            read_buffer: GL_FRONT,
+            pack: PixelStore::default(),
+            unpack: PixelStore::default(),
         }
     }
 

@@ -23,6 +23,7 @@ macro_rules! minigl_enums {
             value: $value,
             origin: Some(Origin::Minigl),
             primary: stringify!($name),
+            get_pname: false,
         }),*];
     };
 }
@@ -62,6 +63,11 @@ pub fn enum_name(value: GLenum) -> Option<&'static str> {
 /// The value of a `GL_` name (GL 1.x names, alias names and minigl's own).
 pub fn enum_value(name: &str) -> Option<GLenum> {
     by_name().get(name).copied()
+}
+
+/// Whether `value` is a `glGet` parameter of GL 1.x (the registry's `GetPName` group).
+pub fn is_get_pname(value: GLenum) -> bool {
+    GL1X_ENUMS.iter().any(|e| e.value == value && e.get_pname)
 }
 
 /// The names (not aliases) that have `value`, in table order.

@@ -48,6 +48,8 @@ pub enum QueryValue {
     Ints(Vec<i64>),
     /// glGetFloatv, glGetDoublev, glGetLightfv, glGetMaterialfv, glGetClipPlane.
     Floats(Vec<f64>),
-    /// glReadPixels.
+    /// glReadPixels, glGetPolygonStipple.
     Bytes(Vec<u8>),
+    /// glGetString: the string, `None` for NULL.
+    Text(Option<String>),
 }

@@ -42,6 +42,10 @@ pub fn format_query(call: &Call, value: &QueryValue) -> String {
             })
             .collect(),
         QueryValue::Bytes(v) => v.iter().map(u8::to_string).collect(),
+        // A string in double quotes with Rust's escapes (`\"`, `\\`, `\n`), NULL bare.
+        QueryValue::Text(t) => vec![t
+            .as_ref()
+            .map_or_else(|| "NULL".to_string(), |s| format!("{s:?}"))],
     };
     if bare && items.len() == 1 {
         out.push_str(&items[0]);

@@ -3,6 +3,7 @@
 mod call;
 mod error;
 mod format;
+mod forms;
 mod parse;
 mod recorder;
 mod replay;
@@ -12,6 +13,7 @@ mod write;
 pub use call::{Arg, Call, QueryValue, Stream};
 pub use error::{ParseError, ParseErrorKind, ReplayError, UnmodelledCall};
 pub use format::{format_f32, format_f64, format_query};
+pub use forms::queries_agree;
 pub use parse::{parse, parse_file, DEFAULT_SIZE, MAX_READ_PIXELS, MAX_SIZE};
 pub use recorder::Recorder;
 pub use replay::{replay, replay_call, replay_minigl};

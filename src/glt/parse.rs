@@ -236,6 +236,8 @@ enum Ty {
     Short,
     Byte,
     UByte,
+    UShort,
+    UInt,
 }
 
 impl Ty {
@@ -251,6 +253,8 @@ impl Ty {
             Param::Short => Ty::Short,
             Param::Byte => Ty::Byte,
             Param::UByte => Ty::UByte,
+            Param::UShort => Ty::UShort,
+            Param::UInt => Ty::UInt,
             Param::Array(e, _) | Param::Out(e, _) => Ty::of_elem(e),
         }
     }
@@ -262,6 +266,8 @@ impl Ty {
             Elem::I16 => Ty::Short,
             Elem::I8 => Ty::Byte,
             Elem::U8 => Ty::UByte,
+            Elem::U16 => Ty::UShort,
+            Elem::U32 => Ty::UInt,
             Elem::Bool => Ty::Bool,
         }
     }
@@ -277,6 +283,8 @@ impl Ty {
             Ty::Short => "GLshort",
             Ty::Byte => "GLbyte",
             Ty::UByte => "GLubyte",
+            Ty::UShort => "GLushort",
+            Ty::UInt => "GLuint",
         }
     }
     fn is_float(self) -> bool {
@@ -290,6 +298,8 @@ impl Ty {
         match self {
             Ty::Enum | Ty::Bitfield => (0, i128::from(u32::MAX)),
             Ty::Bool | Ty::UByte => (0, 255),
+            Ty::UShort => (0, i128::from(u16::MAX)),
+            Ty::UInt => (0, i128::from(u32::MAX)),
             Ty::Int | Ty::Sizei => (i128::from(i32::MIN), i128::from(i32::MAX)),
             Ty::Short => (i128::from(i16::MIN), i128::from(i16::MAX)),
             Ty::Byte => (i128::from(i8::MIN), i128::from(i8::MAX)),

@@ -133,7 +133,7 @@ macro_rules! record_int {
         }
     )*};
 }
-record_int!(i32, u32, i16, i8, u8);
+record_int!(i32, u32, i16, u16, i8, u8);
 
 macro_rules! record_float {
     ($($t:ty),*) => {$(
@@ -170,6 +170,9 @@ macro_rules! define_recorder {
             }
             fn unmodelled_count(&self) -> usize {
                 self.inner.unmodelled_count()
+            }
+            fn read_pixels_len(&mut self, width: GLsizei, height: GLsizei) -> usize {
+                self.inner.read_pixels_len(width, height)
             }
             $(
                 fn $method(&mut self $(, $p: $crate::gl_param_type!($kind $t))*) $(-> $ret)? {

@@ -41,7 +41,7 @@ macro_rules! scalar {
         }
     )*};
 }
-scalar!(f32, f64, i32, u32, i16, i8, u8);
+scalar!(f32, f64, i32, u32, i16, u16, i8, u8);
 
 /// The values of an input array argument, converted (missing values are 0).
 fn array_vec<T: Scalar>(a: Option<&Arg>) -> Vec<T> {
@@ -75,7 +75,9 @@ fn out_value<T: Scalar>(buf: &[T], elem: Elem) -> QueryValue {
         Elem::F32 | Elem::F64 => QueryValue::Floats(f.collect()),
         Elem::Bool => QueryValue::Bools(f.map(|x| x != 0.0).collect()),
         Elem::U8 => QueryValue::Bytes(f.map(|x| x as u8).collect()),
-        Elem::I32 | Elem::I16 | Elem::I8 => QueryValue::Ints(f.map(|x| x as i64).collect()),
+        Elem::I32 | Elem::I16 | Elem::I8 | Elem::U16 | Elem::U32 => {
+            QueryValue::Ints(f.map(|x| x as i64).collect())
+        }
     }
 }
 
@@ -93,6 +95,12 @@ impl RetValue for () {
 impl RetValue for u8 {
     fn query(self, _: Ret) -> Option<QueryValue> {
         Some(QueryValue::Bools(vec![self != 0]))
+    }
+}
+
+impl RetValue for Option<String> {
+    fn query(self, _: Ret) -> Option<QueryValue> {
+        Some(QueryValue::Text(self))
     }
 }
 
@@ -172,6 +180,14 @@ macro_rules! define_replay_call {
         /// missing arguments gets zeros, never a panic.
         #[allow(unused_mut, unused_variables, unused_assignments, clippy::let_unit_value)]
         pub fn replay_call<G: Gl + ?Sized>(call: &Call, gl: &mut G) -> Option<String> {
+            let sized;
+            let call = match read_pixels_sized(call, gl) {
+                Some(c) => {
+                    sized = c;
+                    &sized
+                }
+                None => call,
+            };
             let mut args = call.args.iter();
             let value: Option<QueryValue> = match call.func.name {
                 $($cname => {
@@ -189,6 +205,31 @@ macro_rules! define_replay_call {
 }
 
 crate::for_each_gl_function!(define_replay_call);
+
+/// A `glReadPixels` of `GL_RGBA`/`GL_UNSIGNED_BYTE` with its output array sized by the
+/// pack modes current in `gl` (a stream's array is the tightly packed size, which
+/// `glPixelStorei(GL_PACK_*)` can change); `None` for any other call.
+fn read_pixels_sized<G: Gl + ?Sized>(call: &Call, gl: &mut G) -> Option<Call> {
+    if call.func.name != "glReadPixels" {
+        return None;
+    }
+    let int = |i: usize| match call.args.get(i) {
+        Some(Arg::Int(v)) => Some(*v),
+        _ => None,
+    };
+    let rgba = int(4) == Some(i64::from(crate::gl::GL_RGBA))
+        && int(5) == Some(i64::from(crate::gl::GL_UNSIGNED_BYTE));
+    let (w, h) = (int(2)?, int(3)?);
+    if !rgba || w <= 0 || h <= 0 {
+        return None;
+    }
+    let n = gl.read_pixels_len(w as GLsizei, h as GLsizei).min(MAX_OUT);
+    let mut sized = call.clone();
+    if let Some(out) = sized.args.get_mut(6) {
+        *out = Arg::Out(n);
+    }
+    Some(sized)
+}
 
 /// Replays every call of `stream` on `gl`, in order; returns the query lines.
 ///

@@ -19,6 +19,10 @@ pub enum Elem {
     I8,
     /// `GLubyte`
     U8,
+    /// `GLushort`
+    U16,
+    /// `GLuint`
+    U32,
     /// `GLboolean`
     Bool,
 }
@@ -56,6 +60,10 @@ pub enum Param {
     Byte,
     /// `GLubyte`.
     UByte,
+    /// `GLushort`.
+    UShort,
+    /// `GLuint`.
+    UInt,
     /// `const T *` input array.
     Array(Elem, Count),
     /// `T *` output array of a query; not written in the stream, printed by the replayer.
@@ -71,6 +79,8 @@ pub enum Ret {
     Enum,
     /// `GLboolean` (glIsEnabled).
     Bool,
+    /// `const GLubyte *`, a NUL-terminated string or NULL (glGetString).
+    String,
 }
 
 /// A modelled function.
@@ -163,6 +173,37 @@ sigs! {
     "glColor4dv": [arr(E::F64, 4)];
     "glColor3ubv": [arr(E::U8, 3)];
     "glColor4ubv": [arr(E::U8, 4)];
+    "glColor3b": [Byte, Byte, Byte];
+    "glColor4b": [Byte, Byte, Byte, Byte];
+    "glColor3s": [Short, Short, Short];
+    "glColor4s": [Short, Short, Short, Short];
+    "glColor3i": [Int, Int, Int];
+    "glColor4i": [Int, Int, Int, Int];
+    "glColor3us": [UShort, UShort, UShort];
+    "glColor4us": [UShort, UShort, UShort, UShort];
+    "glColor3ui": [UInt, UInt, UInt];
+    "glColor4ui": [UInt, UInt, UInt, UInt];
+    "glColor3bv": [arr(E::I8, 3)];
+    "glColor4bv": [arr(E::I8, 4)];
+    "glColor3sv": [arr(E::I16, 3)];
+    "glColor4sv": [arr(E::I16, 4)];
+    "glColor3iv": [arr(E::I32, 3)];
+    "glColor4iv": [arr(E::I32, 4)];
+    "glColor3usv": [arr(E::U16, 3)];
+    "glColor4usv": [arr(E::U16, 4)];
+    "glColor3uiv": [arr(E::U32, 3)];
+    "glColor4uiv": [arr(E::U32, 4)];
+    "glEdgeFlag": [Bool];
+    "glEdgeFlagv": [arr(E::Bool, 1)];
+    // 2.9 Rectangles.
+    "glRects": [Short, Short, Short, Short];
+    "glRecti": [Int, Int, Int, Int];
+    "glRectf": [Float, Float, Float, Float];
+    "glRectd": [Double, Double, Double, Double];
+    "glRectsv": [arr(E::I16, 2), arr(E::I16, 2)];
+    "glRectiv": [arr(E::I32, 2), arr(E::I32, 2)];
+    "glRectfv": [arr(E::F32, 2), arr(E::F32, 2)];
+    "glRectdv": [arr(E::F64, 2), arr(E::F64, 2)];
     // 2.10 Coordinate transformations.
     "glMatrixMode": [Enum];
     "glLoadIdentity": [];
@@ -202,6 +243,9 @@ sigs! {
     // 3 Rasterization.
     "glPointSize": [Float];
     "glLineWidth": [Float];
+    "glLineStipple": [Int, UShort];
+    "glPolygonStipple": [arr(E::U8, 128)];
+    "glGetPolygonStipple": [Out(E::U8, Count::Fixed(128))];
     "glCullFace": [Enum];
     "glFrontFace": [Enum];
     "glPolygonMode": [Enum, Enum];
@@ -211,26 +255,40 @@ sigs! {
     "glScissor": [Int, Int, Sizei, Sizei];
     "glDepthFunc": [Enum];
     "glDepthMask": [Bool];
+    "glAlphaFunc": [Enum, Float];
     "glBlendFunc": [Enum, Enum];
+    "glBlendFuncSeparate": [Enum, Enum, Enum, Enum];
+    "glBlendEquation": [Enum];
+    "glBlendColor": [Float, Float, Float, Float];
+    "glLogicOp": [Enum];
+    "glDrawBuffer": [Enum];
+    "glReadBuffer": [Enum];
     "glColorMask": [Bool, Bool, Bool, Bool];
     "glClear": [Bitfield];
     "glClearColor": [Float, Float, Float, Float];
     "glClearDepth": [Double];
+    "glPixelStorei": [Enum, Int];
+    "glPixelStoref": [Enum, Float];
     "glReadPixels": [Int, Int, Sizei, Sizei, Enum, Enum, Out(E::U8, Count::Fixed(0))];
     // 5 Special functions.
     "glFlush": [];
     "glFinish": [];
+    "glPushAttrib": [Bitfield];
+    "glPopAttrib": [];
     // 6 State and state requests.
     "glEnable": [Enum];
     "glDisable": [Enum];
     "glIsEnabled": [Enum] -> Bool;
     "glGetError": [] -> Enum;
+    "glGetString": [Enum] -> String;
     "glGetFloatv": [Enum, Out(E::F32, Count::ByPname(0))];
     "glGetDoublev": [Enum, Out(E::F64, Count::ByPname(0))];
     "glGetIntegerv": [Enum, Out(E::I32, Count::ByPname(0))];
     "glGetBooleanv": [Enum, Out(E::Bool, Count::ByPname(0))];
     "glGetLightfv": [Enum, Enum, Out(E::F32, Count::ByPname(1))];
+    "glGetLightiv": [Enum, Enum, Out(E::I32, Count::ByPname(1))];
     "glGetMaterialfv": [Enum, Enum, Out(E::F32, Count::ByPname(1))];
+    "glGetMaterialiv": [Enum, Enum, Out(E::I32, Count::ByPname(1))];
     "glGetClipPlane": [Enum, Out(E::F64, Count::Fixed(4))];
     // GLU matrix helpers.
     "gluPerspective": [Double, Double, Double, Double];
@@ -352,64 +410,4 @@ pub fn pname_count(func: &str, pname: u32) -> Option<usize> {
     }
 }
 
-/// Number of values `glGet*v(pname)` returns, for the state minigl models.
-pub fn get_count(pname: u32) -> Option<usize> {
-    use crate::gl::*;
-    Some(match pname {
-        GL_MODELVIEW_MATRIX | GL_PROJECTION_MATRIX => 16,
-        GL_CURRENT_COLOR
-        | GL_VIEWPORT
-        | GL_SCISSOR_BOX
-        | GL_COLOR_CLEAR_VALUE
-        | GL_COLOR_WRITEMASK
-        | GL_LIGHT_MODEL_AMBIENT => 4,
-        GL_CURRENT_NORMAL => 3,
-        GL_DEPTH_RANGE | GL_POLYGON_MODE | GL_MAX_VIEWPORT_DIMS | GL_POINT_SIZE_RANGE
-        | GL_LINE_WIDTH_RANGE => 2,
-        GL_POINT_SIZE
-        | GL_LINE_WIDTH
-        | GL_CULL_FACE_MODE
-        | GL_FRONT_FACE
-        | GL_SHADE_MODEL
-        | GL_COLOR_MATERIAL_FACE
-        | GL_COLOR_MATERIAL_PARAMETER
-        | GL_DEPTH_WRITEMASK
-        | GL_DEPTH_CLEAR_VALUE
-        | GL_DEPTH_FUNC
-        | GL_MATRIX_MODE
-        | GL_MODELVIEW_STACK_DEPTH
-        | GL_PROJECTION_STACK_DEPTH
-        | GL_BLEND_DST
-        | GL_BLEND_SRC
-        | GL_MAX_LIGHTS
-        | GL_MAX_CLIP_PLANES
-        | GL_MAX_MODELVIEW_STACK_DEPTH
-        | GL_MAX_PROJECTION_STACK_DEPTH
-        | GL_SUBPIXEL_BITS
-        | GL_RED_BITS
-        | GL_GREEN_BITS
-        | GL_BLUE_BITS
-        | GL_ALPHA_BITS
-        | GL_DEPTH_BITS
-        | GL_POLYGON_OFFSET_UNITS
-        | GL_POLYGON_OFFSET_FACTOR
-        | GL_LIGHT_MODEL_LOCAL_VIEWER
-        | GL_LIGHT_MODEL_TWO_SIDE
-        | GL_LIGHT_MODEL_COLOR_CONTROL
-        | GL_PERSPECTIVE_CORRECTION_HINT
-        | GL_CULL_FACE
-        | GL_LIGHTING
-        | GL_DEPTH_TEST
-        | GL_BLEND
-        | GL_SCISSOR_TEST
-        | GL_NORMALIZE
-        | GL_RESCALE_NORMAL
-        | GL_COLOR_MATERIAL
-        | GL_LIGHT0..=GL_LIGHT7
-        | GL_CLIP_PLANE0..=GL_CLIP_PLANE5
-        | GL_POLYGON_OFFSET_FILL
-        | GL_POLYGON_OFFSET_LINE
-        | GL_POLYGON_OFFSET_POINT => 1,
-        _ => return None,
-    })
-}
+pub use crate::api::get::get_count;

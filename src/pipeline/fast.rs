@@ -240,6 +240,10 @@ fn fill_flat_small<D: DepthTest, B: Blend, const Z_CONST: bool>(
     z: &Plane,
     src: u32,
 ) {
+    if B::TESTS && !target.blend.keep(src) {
+        // One colour for the whole triangle: the alpha test rejects all of it.
+        return;
+    }
     let (Ok(xs), Ok(w)) = (
         usize::try_from(cov.x0),
         usize::try_from(cov.x1 - cov.x0 + 1),
@@ -326,7 +330,7 @@ fn fused<D: DepthTest, B: Blend, const Z_CONST: bool, const DEPTH_WRITE: bool>(
         };
         let src = pack_fixed(r, g, b, a);
         let dst = u32::from_le(color[i]);
-        let pass = !D::ENABLED || D::pass(zi, depth[i]);
+        let pass = (!B::TESTS || t.blend.keep(src)) && (!D::ENABLED || D::pass(zi, depth[i]));
         if D::ENABLED && DEPTH_WRITE {
             depth[i] = if pass { zi } else { depth[i] };
         }

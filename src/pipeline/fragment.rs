@@ -105,7 +105,7 @@ fn mul_norm(a: u32, b: u32) -> u32 {
     (t + (t >> 8)) >> 8
 }
 
-/// A blend factor of GL 1.1 (GL 1.5 Table 4.1), resolved per draw.
+/// A blend factor (GL 1.5 Table 4.1), resolved per draw.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Factor {
     /// `GL_ZERO`
@@ -130,11 +130,20 @@ pub enum Factor {
     OneMinusDstAlpha,
     /// `GL_SRC_ALPHA_SATURATE`
     SrcAlphaSaturate,
+    /// `GL_CONSTANT_COLOR` (GL 1.4, `glBlendColor`)
+    ConstantColor,
+    /// `GL_ONE_MINUS_CONSTANT_COLOR`
+    OneMinusConstantColor,
+    /// `GL_CONSTANT_ALPHA`
+    ConstantAlpha,
+    /// `GL_ONE_MINUS_CONSTANT_ALPHA`
+    OneMinusConstantAlpha,
 }
 
 impl Factor {
-    /// The factor for a GL enum, if it is one valid for `src` (true) or destination.
-    pub fn from_gl(e: GLenum, src: bool) -> Option<Factor> {
+    /// The factor for a GL enum (valid as a source or destination factor, as Mesa's GL
+    /// 4.5 compatibility context accepts them), `None` for any other value.
+    pub fn from_gl(e: GLenum) -> Option<Factor> {
         Some(match e {
             GL_ZERO => Factor::Zero,
             GL_ONE => Factor::One,
@@ -146,13 +155,30 @@ impl Factor {
             GL_ONE_MINUS_SRC_ALPHA => Factor::OneMinusSrcAlpha,
             GL_DST_ALPHA => Factor::DstAlpha,
             GL_ONE_MINUS_DST_ALPHA => Factor::OneMinusDstAlpha,
-            GL_SRC_ALPHA_SATURATE if src => Factor::SrcAlphaSaturate,
+            GL_SRC_ALPHA_SATURATE => Factor::SrcAlphaSaturate,
+            GL_CONSTANT_COLOR => Factor::ConstantColor,
+            GL_ONE_MINUS_CONSTANT_COLOR => Factor::OneMinusConstantColor,
+            GL_CONSTANT_ALPHA => Factor::ConstantAlpha,
+            GL_ONE_MINUS_CONSTANT_ALPHA => Factor::OneMinusConstantAlpha,
             _ => return None,
         })
     }
 
+    /// Whether the factor reads the blend colour.
+    pub fn is_constant(self) -> bool {
+        matches!(
+            self,
+            Factor::ConstantColor
+                | Factor::OneMinusConstantColor
+                | Factor::ConstantAlpha
+                | Factor::OneMinusConstantAlpha
+        )
+    }
+
+    /// The 8-bit weights of the four channels for source `s`, destination `d` and
+    /// constant `c` (the blend colour).
     #[inline(always)]
-    fn weights(self, s: [u32; 4], d: [u32; 4]) -> [u32; 4] {
+    fn weights(self, s: [u32; 4], d: [u32; 4], c: [u32; 4]) -> [u32; 4] {
         match self {
             Factor::Zero => [0; 4],
             Factor::One => [255; 4],
@@ -168,12 +194,27 @@ impl Factor {
                 let f = s[3].min(255 - d[3]);
                 [f, f, f, 255]
             }
+            Factor::ConstantColor => c,
+            Factor::OneMinusConstantColor => c.map(|v| 255 - v),
+            Factor::ConstantAlpha => [c[3]; 4],
+            Factor::OneMinusConstantAlpha => [255 - c[3]; 4],
         }
     }
 }
 
-/// Writing a fragment's colour over the stored one.
+/// What a fragment's colour does to the stored one: alpha test, then logic op or
+/// blending (GL 1.5 sections 4.1.4, 4.1.7, 4.1.10). Implementations are chosen per draw;
+/// [`Replace`] and [`BlendFunc`] cover the common states, [`FragmentOps`] the rest.
 pub trait Blend: Copy {
+    /// Whether [`Blend::keep`] can reject a fragment (an alpha test). When false, the
+    /// test is compiled out of the pixel loops.
+    const TESTS: bool = false;
+    /// Whether a fragment of colour `src` (RGBA8, R in the low byte) survives the alpha
+    /// test; a rejected fragment writes neither colour nor depth.
+    #[inline(always)]
+    fn keep(&self, _src: u32) -> bool {
+        true
+    }
     /// The colour to store for incoming `src` over stored `dst` (both RGBA8 as u32, R in the low byte).
     fn apply(&self, src: u32, dst: u32) -> u32;
 }
@@ -188,8 +229,9 @@ impl Blend for Replace {
     }
 }
 
-/// `GL_BLEND` with `glBlendFunc(src, dst)`, `GL_FUNC_ADD` (GL 1.5 section 4.1.7).
-#[derive(Clone, Copy, Debug)]
+/// `GL_BLEND` with `glBlendFunc(src, dst)`, the same factors for colour and alpha, no
+/// constant colour and `GL_FUNC_ADD` (GL 1.5 section 4.1.7): the GL 1.1 blend.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct BlendFunc {
     /// Source factor.
     pub src: Factor,
@@ -207,8 +249,8 @@ impl Blend for BlendFunc {
     fn apply(&self, src: u32, dst: u32) -> u32 {
         let s = unpack(src);
         let d = unpack(dst);
-        let fs = self.src.weights(s, d);
-        let fd = self.dst.weights(s, d);
+        let fs = self.src.weights(s, d, [0; 4]);
+        let fd = self.dst.weights(s, d, [0; 4]);
         let mut out = 0;
         for i in 0..4 {
             let v = (mul_norm(s[i], fs[i]) + mul_norm(d[i], fd[i])).min(255);
@@ -216,6 +258,194 @@ impl Blend for BlendFunc {
         }
         out
     }
+}
+
+/// A blend equation (GL 1.5 section 4.1.7, `glBlendEquation`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Equation {
+    /// `GL_FUNC_ADD`: `s·fs + d·fd`, saturated.
+    Add,
+    /// `GL_FUNC_SUBTRACT`: `s·fs - d·fd`, clamped at 0.
+    Subtract,
+    /// `GL_FUNC_REVERSE_SUBTRACT`: `d·fd - s·fs`, clamped at 0.
+    ReverseSubtract,
+    /// `GL_MIN`: `min(s, d)`, the factors unused.
+    Min,
+    /// `GL_MAX`: `max(s, d)`.
+    Max,
+}
+
+impl Equation {
+    /// The equation for a `glBlendEquation` mode.
+    pub fn from_gl(mode: GLenum) -> Option<Equation> {
+        Some(match mode {
+            GL_FUNC_ADD => Equation::Add,
+            GL_FUNC_SUBTRACT => Equation::Subtract,
+            GL_FUNC_REVERSE_SUBTRACT => Equation::ReverseSubtract,
+            GL_MIN => Equation::Min,
+            GL_MAX => Equation::Max,
+            _ => return None,
+        })
+    }
+}
+
+/// Any blend: separate colour and alpha factors, an equation, the blend colour.
+/// llvmpipe blends RGBA8 in 8-bit fixed point: each term `x·f/255` rounded, then added
+/// (saturating) or subtracted (clamped at 0); `GL_MIN`/`GL_MAX` compare the colours
+/// themselves (Mesa sets both factors to `GL_ONE` for them).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BlendEq {
+    /// Source and destination factors of R, G, B.
+    pub rgb: [Factor; 2],
+    /// Source and destination factors of A.
+    pub alpha: [Factor; 2],
+    /// The equation (the same for colour and alpha in GL 1.x).
+    pub equation: Equation,
+    /// `GL_BLEND_COLOR` in 8 bits (as llvmpipe converts it, [`blend_color_to_u8`]).
+    pub constant: [u32; 4],
+}
+
+impl BlendEq {
+    #[inline(always)]
+    fn apply(&self, src: u32, dst: u32) -> u32 {
+        let s = unpack(src);
+        let d = unpack(dst);
+        let c = self.constant;
+        let ws = self.rgb[0].weights(s, d, c);
+        let wd = self.rgb[1].weights(s, d, c);
+        let was = self.alpha[0].weights(s, d, c)[3];
+        let wad = self.alpha[1].weights(s, d, c)[3];
+        let mut out = 0;
+        for i in 0..4 {
+            let (fs, fd) = if i == 3 { (was, wad) } else { (ws[i], wd[i]) };
+            let (ts, td) = (mul_norm(s[i], fs), mul_norm(d[i], fd));
+            let v = match self.equation {
+                Equation::Add => (ts + td).min(255),
+                Equation::Subtract => ts.saturating_sub(td),
+                Equation::ReverseSubtract => td.saturating_sub(ts),
+                Equation::Min => s[i].min(d[i]),
+                Equation::Max => s[i].max(d[i]),
+            };
+            out |= v << (8 * i);
+        }
+        out
+    }
+}
+
+/// `glBlendColor`'s value in 8 bits as llvmpipe stores it (`float_to_ubyte`: clamped,
+/// then `c · 255/256 + 2^15` in single precision, whose low 8 bits are the result).
+pub fn blend_color_to_u8(c: f32) -> u32 {
+    if c.is_nan() || c <= 0.0 {
+        0
+    } else if c >= 1.0 {
+        255
+    } else {
+        (c * (255.0 / 256.0) + 32768.0).to_bits() & 0xFF
+    }
+}
+
+/// A logic op (GL 1.5 Table 4.5) on the bits of source and destination.
+#[inline(always)]
+pub fn logic_op(op: GLenum, s: u32, d: u32) -> u32 {
+    match op {
+        GL_CLEAR => 0,
+        GL_AND => s & d,
+        GL_AND_REVERSE => s & !d,
+        GL_COPY => s,
+        GL_AND_INVERTED => !s & d,
+        GL_NOOP => d,
+        GL_XOR => s ^ d,
+        GL_OR => s | d,
+        GL_NOR => !(s | d),
+        GL_EQUIV => !(s ^ d),
+        GL_INVERT => !d,
+        GL_OR_REVERSE => s | !d,
+        GL_COPY_INVERTED => !s,
+        GL_OR_INVERTED => !s | d,
+        GL_NAND => !(s & d),
+        _ => u32::MAX, // GL_SET
+    }
+}
+
+/// How the colour is combined in [`FragmentOps`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ColorOp {
+    /// The fragment replaces the stored colour.
+    Replace,
+    /// Blending.
+    Blend(BlendEq),
+    /// `GL_COLOR_LOGIC_OP` with this opcode (it takes the place of blending, section 4.1.10).
+    Logic(GLenum),
+}
+
+/// The alpha test: the fragment's alpha against the reference, both in the colour
+/// buffer's 8 bits, as llvmpipe compares them for RGBA8 (GL 1.5 section 4.1.4).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct AlphaTest {
+    /// `GL_ALPHA_TEST_FUNC`.
+    pub func: GLenum,
+    /// `GL_ALPHA_TEST_REF`, clamped and converted to 8 bits.
+    pub reference: u32,
+}
+
+impl AlphaTest {
+    /// Whether alpha `a` (8 bits) passes.
+    #[inline(always)]
+    pub fn pass(&self, a: u32) -> bool {
+        let r = self.reference;
+        match self.func {
+            GL_NEVER => false,
+            GL_LESS => a < r,
+            GL_EQUAL => a == r,
+            GL_LEQUAL => a <= r,
+            GL_GREATER => a > r,
+            GL_NOTEQUAL => a != r,
+            GL_GEQUAL => a >= r,
+            _ => true,
+        }
+    }
+}
+
+/// The general fragment operations: an optional alpha test, then a colour op. Chosen
+/// per draw only when [`Replace`] and [`BlendFunc`] do not cover the state, so the common
+/// paths carry none of its branches.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FragmentOps {
+    /// The alpha test, when enabled.
+    pub alpha: Option<AlphaTest>,
+    /// Logic op, blend or replace.
+    pub op: ColorOp,
+}
+
+impl Blend for FragmentOps {
+    const TESTS: bool = true;
+    #[inline(always)]
+    fn keep(&self, src: u32) -> bool {
+        match self.alpha {
+            Some(t) => t.pass(src >> 24),
+            None => true,
+        }
+    }
+    #[inline(always)]
+    fn apply(&self, src: u32, dst: u32) -> u32 {
+        match self.op {
+            ColorOp::Replace => src,
+            ColorOp::Blend(b) => b.apply(src, dst),
+            ColorOp::Logic(op) => logic_op(op, src, dst),
+        }
+    }
+}
+
+/// A draw's fragment operations as resolved: the cheapest implementation of [`Blend`]
+/// that covers the state (so a disabled feature costs nothing per pixel).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Ops {
+    /// No alpha test, blend or logic op.
+    Replace,
+    /// The GL 1.1 blend ([`BlendFunc`]), nothing else.
+    Blend(BlendFunc),
+    /// Anything else ([`FragmentOps`]).
+    General(FragmentOps),
 }
 
 /// `glColorMask` as a mask of the bytes to write.

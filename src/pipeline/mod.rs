@@ -5,7 +5,8 @@
 //!
 //! Stages, in order, each in its own module:
 //! [`vertex`] (transform, [`lighting`]) → [`primitive`] (assembly) → [`clip`] →
-//! [`setup`] (fixed point, fill rule, planes) → [`raster`] / [`lines`] → [`fragment`].
+//! [`setup`] (fixed point, fill rule, planes) → [`raster`] / [`lines`] (with [`stipple`]
+//! and [`smooth`] lines and points) → [`fragment`].
 
 pub mod clip;
 pub mod fast;
@@ -15,11 +16,14 @@ pub mod lines;
 pub mod primitive;
 pub mod raster;
 pub mod setup;
+pub mod smooth;
+pub mod stipple;
 pub mod vertex;
 
 use crate::profile::Profile;
 use clip::{clip_line, clip_polygon, ClipPlanes};
-use fragment::{Blend, BlendFunc, DepthTest};
+use fragment::{Blend, DepthTest, Ops};
+use stipple::LineStipple;
 use lighting::LightSetup;
 use lines::{draw_line, draw_point, WinVertex};
 use primitive::{assemble, Assembled};
@@ -31,7 +35,7 @@ use setup::{coverage, fixed_area, snap, snap_y_down, Plane, PlaneBasis};
 use vertex::Vertex;
 
 use crate::framebuffer::Framebuffer;
-use crate::gl::GLenum;
+use crate::gl::{GLenum, GL_LINES, GL_POLYGON, GL_QUADS, GL_QUAD_STRIP};
 
 /// How colour varies across a primitive.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -97,14 +101,23 @@ pub struct DrawState {
     pub depth: DepthMode,
     /// `glDepthMask`.
     pub depth_write: bool,
-    /// Blending, when enabled.
-    pub blend: Option<BlendFunc>,
+    /// Alpha test, blending and logic op.
+    pub ops: Ops,
     /// `glColorMask` as a byte mask.
     pub color_mask: u32,
     /// `glPointSize`.
     pub point_size: f32,
     /// `glLineWidth`.
     pub line_width: f32,
+    /// `GL_LINE_STIPPLE`: (repeat factor, pattern), when enabled with a pattern that is not all ones.
+    pub line_stipple: Option<(u32, u16)>,
+    /// `GL_POLYGON_STIPPLE`: the pattern, when enabled (row `y mod 32` of the window, bit
+    /// `31 - x mod 32` of the row: a pixel is drawn where the bit is set).
+    pub polygon_stipple: Option<[u32; 32]>,
+    /// `GL_LINE_SMOOTH`.
+    pub line_smooth: bool,
+    /// `GL_POINT_SMOOTH`.
+    pub point_smooth: bool,
     /// Lights for per-fragment lighting.
     pub lights: Option<LightSetup>,
     /// Rendering profile (`crate::profile`).
@@ -198,9 +211,10 @@ pub fn draw(fb: &mut Framebuffer, ds: &DrawState, mode: GLenum, verts: &[Vertex]
     use fragment::*;
     macro_rules! with_blend {
         ($d:ty) => {
-            match ds.blend {
-                None => run::<$d, Replace>(fb, ds, Replace, mode, verts),
-                Some(b) => run::<$d, BlendFunc>(fb, ds, b, mode, verts),
+            match ds.ops {
+                Ops::Replace => run::<$d, Replace>(fb, ds, Replace, mode, verts),
+                Ops::Blend(b) => run::<$d, BlendFunc>(fb, ds, b, mode, verts),
+                Ops::General(g) => run::<$d, FragmentOps>(fb, ds, g, mode, verts),
             }
         };
     }
@@ -235,7 +249,7 @@ fn run<D: DepthTest, B: Blend + Send>(
         && estimate_pixels(ds, verts, &prims) >= PARALLEL_MIN_PIXELS;
     if !parallel {
         let width = fb.width as usize;
-        Drawer::<D, B>::new(Dest::Whole(fb), width, ds, blend).run(&prims, verts);
+        Drawer::<D, B>::new(Dest::Whole(fb), width, ds, blend, mode).run(&prims, verts);
         return;
     }
     let width = fb.width as usize;
@@ -246,11 +260,12 @@ fn run<D: DepthTest, B: Blend + Send>(
         for stripes in bands {
             let prims = &prims;
             s.spawn(move || {
-                Drawer::<D, B>::new(Dest::Band(stripes), width, ds, blend).run(prims, verts)
+                Drawer::<D, B>::new(Dest::Band(stripes), width, ds, blend, mode)
+                    .run(prims, verts)
             });
         }
         if let Some(stripes) = mine {
-            Drawer::<D, B>::new(Dest::Band(stripes), width, ds, blend).run(&prims, verts);
+            Drawer::<D, B>::new(Dest::Band(stripes), width, ds, blend, mode).run(&prims, verts);
         }
     });
 }
@@ -297,22 +312,99 @@ struct Drawer<'a, D, B> {
     width: usize,
     ds: &'a DrawState,
     target: Target<B>,
+    /// The `glBegin` mode.
+    mode: GLenum,
+    /// Line stipple's counter, when stipple is on.
+    stipple: Option<LineStipple>,
     _depth: std::marker::PhantomData<fn() -> D>,
 }
 
 impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
-    fn new(dest: Dest<'a>, width: usize, ds: &'a DrawState, blend: B) -> Self {
+    fn new(dest: Dest<'a>, width: usize, ds: &'a DrawState, blend: B, mode: GLenum) -> Self {
         let target = Target {
             blend,
             color_mask: ds.color_mask,
             depth_write: ds.depth_write,
+            polygon_stipple: ds.polygon_stipple,
         };
         Drawer {
             dest,
             width,
             ds,
             target,
+            mode,
+            stipple: ds
+                .line_stipple
+                .map(|(factor, pattern)| LineStipple::new(factor, pattern, ds.line_smooth)),
             _depth: std::marker::PhantomData,
+        }
+    }
+
+    /// Starts line stipple's pattern again (GL 1.5 section 3.4.2).
+    fn reset_stipple(&mut self) {
+        if let Some(s) = &mut self.stipple {
+            s.reset();
+        }
+    }
+
+    /// A point, smooth or not (the polygon stipple does not apply to points).
+    fn point(&mut self, w: &WinVertex) {
+        let ds = self.ds;
+        if let Dest::Whole(fb) = &mut self.dest {
+            if ds.point_smooth {
+                let target = Target {
+                    polygon_stipple: None,
+                    ..self.target
+                };
+                smooth::draw_aa_point::<D, B>(fb, &target, ds.rect, w, ds.point_size, ds.perspective);
+            } else {
+                draw_point::<D, B>(fb, &self.target, ds.rect, w, ds.point_size);
+            }
+        }
+    }
+
+    /// A line in window coordinates, cut by the line stipple when it is on, each piece
+    /// smooth or not.
+    fn window_line(&mut self, a: &WinVertex, b: &WinVertex, flat: Option<[f32; 4]>) {
+        match self.stipple.take() {
+            Some(mut s) => {
+                s.segments(a, b, |p, q| self.raster_line(p, q, flat));
+                self.stipple = Some(s);
+            }
+            None => self.raster_line(a, b, flat),
+        }
+    }
+
+    fn raster_line(&mut self, a: &WinVertex, b: &WinVertex, flat: Option<[f32; 4]>) {
+        let ds = self.ds;
+        if let Dest::Whole(fb) = &mut self.dest {
+            if ds.line_smooth {
+                let target = Target {
+                    polygon_stipple: None,
+                    ..self.target
+                };
+                smooth::draw_aa_line::<D, B>(
+                    fb,
+                    &target,
+                    ds.rect,
+                    a,
+                    b,
+                    ds.line_width,
+                    ds.perspective,
+                    flat,
+                );
+            } else {
+                draw_line::<D, B>(
+                    fb,
+                    &self.target,
+                    ds.rect,
+                    a,
+                    b,
+                    ds.line_width,
+                    ds.perspective,
+                    flat,
+                );
+            }
         }
     }
 
@@ -326,15 +418,18 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
 
     fn run(&mut self, prims: &Assembled, verts: &[Vertex]) {
         let planes = &self.ds.planes;
-        if let Dest::Whole(fb) = &mut self.dest {
-            for &i in &prims.points {
-                if planes.outcode(&verts[i]) == 0 {
-                    let w = self.ds.window(&verts[i], 0);
-                    draw_point::<D, B>(fb, &self.target, self.ds.rect, &w, self.ds.point_size);
-                }
+        for &i in &prims.points {
+            if planes.outcode(&verts[i]) == 0 {
+                let w = self.ds.window(&verts[i], 0);
+                self.point(&w);
             }
         }
-        for &(a, b, pv) in &prims.lines {
+        for (k, &(a, b, pv)) in prims.lines.iter().enumerate() {
+            // The stipple restarts at each independent line and at the start of a strip
+            // or loop (Mesa's DRAW_PIPE_RESET_STIPPLE).
+            if k == 0 || self.mode == GL_LINES {
+                self.reset_stipple();
+            }
             let flat = (self.ds.shading == Shading::Flat)
                 .then(|| color_of(&verts[pv], 0, self.ds.separate_specular));
             self.line(&verts[a], &verts[b], flat, 0.0);
@@ -346,28 +441,50 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
         } else {
             verts.iter().map(|v| planes.outcode(v)).collect()
         };
-        for t in &prims.tris {
+        // Mesa's unfilled stage draws a triangle's edges v2v0, v0v1, v1v2 in the vertex
+        // order of its draw module, which for GL_POLYGON and for the fan of a clipped
+        // polygon puts the fan's centre last: the edges then come in fan order.
+        const TRIANGLE_ORDER: [usize; 3] = [2, 0, 1];
+        const FAN_ORDER: [usize; 3] = [0, 1, 2];
+        let unclipped_order = if self.mode == GL_POLYGON {
+            FAN_ORDER
+        } else {
+            TRIANGLE_ORDER
+        };
+        for (k, t) in prims.tris.iter().enumerate() {
+            // The stipple of polygon outlines restarts at each triangle, at each quad, or
+            // once for a polygon, as Mesa's primitive decomposition flags them.
+            let restart = match self.mode {
+                GL_QUADS | GL_QUAD_STRIP => k % 2 == 0,
+                GL_POLYGON => k == 0,
+                _ => true,
+            };
             let tri = [&verts[t.v[0]], &verts[t.v[1]], &verts[t.v[2]]];
             let codes = t.v.map(|i| outcodes[i]);
             if codes[0] & codes[1] & codes[2] != 0 {
                 continue;
             }
+            // An edge is drawn in GL_LINE/GL_POINT mode when it is a boundary edge and
+            // the edge flag of the vertex it starts from is set (GL 1.5 section 2.6.2;
+            // Mesa applies the flags to every triangle primitive).
+            let t_edges: [bool; 3] = std::array::from_fn(|i| t.edges[i] && tri[i].edge);
             let provoking = &verts[t.provoking];
             let mask = codes[0] | codes[1] | codes[2];
             if mask == 0 {
-                self.triangle(tri, t.edges, provoking);
+                self.triangle(tri, t_edges, provoking, restart, unclipped_order);
                 continue;
             }
             poly.clear();
             poly.extend(tri.iter().map(|v| **v));
             edges.clear();
-            edges.extend_from_slice(&t.edges);
+            edges.extend_from_slice(&t_edges);
             clip_polygon(planes, mask, &mut poly, &mut edges);
             for i in 1..poly.len().saturating_sub(1) {
                 let fan = [&poly[0], &poly[i], &poly[i + 1]];
                 let n = poly.len();
                 let e = [i == 1 && edges[0], edges[i], i == n - 2 && edges[n - 1]];
-                self.triangle(fan, e, provoking);
+                // The clipper's polygon restarts the stipple at its first triangle.
+                self.triangle(fan, e, provoking, i == 1, FAN_ORDER);
             }
         }
     }
@@ -387,23 +504,20 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
         let mut wb = self.ds.window(&b, 0);
         wa.pos[2] += z_offset;
         wb.pos[2] += z_offset;
-        let persp = self.ds.perspective;
-        if let Dest::Whole(fb) = &mut self.dest {
-            draw_line::<D, B>(
-                fb,
-                &self.target,
-                self.ds.rect,
-                &wa,
-                &wb,
-                self.ds.line_width,
-                persp,
-                flat,
-            );
-        }
+        self.window_line(&wa, &wb, flat);
     }
 
-    /// A triangle inside every clip plane, with boundary-edge flags and the provoking vertex.
-    fn triangle(&mut self, tri: [&Vertex; 3], edges: [bool; 3], provoking: &Vertex) {
+    /// A triangle inside every clip plane, with boundary-edge flags and the provoking
+    /// vertex; `restart` when an outline drawn for it restarts the line stipple, and the
+    /// order in which its edges are drawn in `GL_LINE` mode.
+    fn triangle(
+        &mut self,
+        tri: [&Vertex; 3],
+        edges: [bool; 3],
+        provoking: &Vertex,
+        restart: bool,
+        order: [usize; 3],
+    ) {
         let ds = self.ds;
         let win = tri.map(|v| ds.tri_window(v));
         // llvmpipe snaps in its y-down framebuffer frame; mirroring the snapped integer
@@ -452,6 +566,7 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                 z.a0 += z_offset;
                 let Some(cov) = cov else { return };
                 if ds.profile == Profile::Fast
+                    && ds.polygon_stipple.is_none()
                     && ds.shading != Shading::Phong
                     && !ds.separate_specular
                 {
@@ -576,9 +691,12 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                 }
             }
             FillMode::Line => {
-                // Mesa's unfilled stage draws the edges v2v0, v0v1, v1v2 in that order,
-                // which decides the colour where two edges share a pixel.
-                for i in [2, 0, 1] {
+                if restart {
+                    self.reset_stipple();
+                }
+                // The order decides the colour where two edges share a pixel, and the
+                // stipple's progress around the outline.
+                for i in order {
                     if !edges[i] {
                         continue;
                     }
@@ -587,23 +705,13 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                     let mut wb = ds.window(b, color_face);
                     wa.pos[2] += z_offset;
                     wb.pos[2] += z_offset;
-                    if let Dest::Whole(fb) = &mut self.dest {
-                        draw_line::<D, B>(
-                            fb,
-                            &self.target,
-                            ds.rect,
-                            &wa,
-                            &wb,
-                            ds.line_width,
-                            ds.perspective,
-                            flat,
-                        );
-                    }
+                    self.window_line(&wa, &wb, flat);
                 }
             }
             FillMode::Point => {
-                for (i, &edge) in edges.iter().enumerate() {
-                    if !edge {
+                // Mesa draws the vertices in its order of the triangle's vertices.
+                for i in order.map(|i| (i + 1) % 3) {
+                    if !edges[i] {
                         continue;
                     }
                     let mut w = ds.window(tri[i], color_face);
@@ -611,9 +719,7 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                     if let Some(c) = flat {
                         w.color = c;
                     }
-                    if let Dest::Whole(fb) = &mut self.dest {
-                        draw_point::<D, B>(fb, &self.target, ds.rect, &w, ds.point_size);
-                    }
+                    self.point(&w);
                 }
             }
         }

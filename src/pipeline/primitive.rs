@@ -74,10 +74,21 @@ impl super::DrawState {
             // Only `GL_QUADS` splits by this choice.
             return QuadSplit::P0P2;
         }
-        let pipeline = self.fill != [super::FillMode::Fill; 2]
+        let unfilled = self.fill != [super::FillMode::Fill; 2];
+        // llvmpipe hands the whole rasterizer state to the draw module when it needs the
+        // draw pipeline for anything (lp_state_rasterizer.c); fill offset then sends
+        // triangles through the pipeline too.
+        let llvmpipe_pipeline = unfilled
+            || self.point_smooth
+            || self.line_smooth
+            || self.line_stipple.is_some()
+            || self.polygon_stipple.is_some();
+        let pipeline = unfilled
             || self.offset[1].is_some()
             || self.offset[2].is_some()
-            || self.two_side;
+            || self.two_side
+            || self.polygon_stipple.is_some()
+            || (llvmpipe_pipeline && self.offset[0].is_some());
         if pipeline || verts.iter().any(|v| self.planes.outcode(v) != 0) {
             QuadSplit::P1P3
         } else {

@@ -19,6 +19,7 @@
 use super::fragment::{depth_to_fixed, pack_color, Blend, DepthTest};
 use super::lighting::{normalize, LightSetup};
 use super::setup::{Coverage, Plane};
+use super::stipple::stipple_runs;
 use crate::framebuffer::Framebuffer;
 
 /// Where a fragment's colour comes from.
@@ -367,6 +368,8 @@ pub struct Target<B> {
     pub color_mask: u32,
     /// Write depth (`glDepthMask`, and only when the depth test is on).
     pub depth_write: bool,
+    /// The polygon stipple of filled triangles, when enabled (see [`super::stipple`]).
+    pub polygon_stipple: Option<[u32; 32]>,
 }
 
 /// Processes one fragment at pixel index `idx` with depth `z` and colour `color`.
@@ -381,6 +384,10 @@ pub fn fragment<D: DepthTest, B: Blend>(
     let Some(stored) = fb.depth.get_mut(idx) else {
         return;
     };
+    let src = pack_color(color);
+    if B::TESTS && !t.blend.keep(src) {
+        return;
+    }
     if D::ENABLED {
         let zf = depth_to_fixed(z);
         if !D::pass(zf, *stored) {
@@ -390,7 +397,6 @@ pub fn fragment<D: DepthTest, B: Blend>(
             *stored = zf;
         }
     }
-    let src = pack_color(color);
     let Some(px) = fb.color.get_mut(idx * 4..idx * 4 + 4) else {
         return;
     };
@@ -586,7 +592,7 @@ fn write_chunk<D: DepthTest, B: Blend, const DEPTH_WRITE: bool>(
     let mask = t.color_mask;
     for i in 0..n {
         let dst = u32::from_le(color[i]);
-        let pass = !D::ENABLED || D::pass(z[i], depth[i]);
+        let pass = (!B::TESTS || t.blend.keep(src[i])) && (!D::ENABLED || D::pass(z[i], depth[i]));
         if D::ENABLED && DEPTH_WRITE {
             depth[i] = if pass { z[i] } else { depth[i] };
         }
@@ -665,15 +671,20 @@ fn fill_small<S: Shader, D: DepthTest, B: Blend>(
         if x == lo || lo < 0 {
             continue;
         }
-        let n = (x - lo) as usize;
-        let Some((color, depth)) = rows.span(y, lo as usize, n) else {
-            continue;
-        };
         let fy = y as f32;
         let zr = RowPlane::new(z, fy);
-        scalar_span::<S, D, B>(
-            target, &zr, z_const, shader, c_uniform, lo, fy, depth, color,
-        );
+        let mut run = |lo: i64, hi: i64| {
+            let n = (hi - lo + 1) as usize;
+            if let Some((color, depth)) = rows.span(y, lo as usize, n) {
+                scalar_span::<S, D, B>(
+                    target, &zr, z_const, shader, c_uniform, lo, fy, depth, color,
+                );
+            }
+        };
+        match &target.polygon_stipple {
+            None => run(lo, x - 1),
+            Some(rows) => stipple_runs(rows, y, lo, x - 1, run),
+        }
     }
 }
 
@@ -708,6 +719,19 @@ fn scalar_span<S: Shader, D: DepthTest, B: Blend>(
     }
     for (i, (d, px)) in depth.iter_mut().zip(color.chunks_exact_mut(4)).enumerate() {
         let x = (x0 as i32 + i as i32) as f32;
+        let src_at = || match c_uniform {
+            Some(c) => c,
+            None if S::SPAN_IS_PER_PIXEL => pack_color(shader.color(x, fy)),
+            None => run.get(i).copied().unwrap_or_default(),
+        };
+        let mut tested = None;
+        if B::TESTS {
+            let s = src_at();
+            if !t.blend.keep(s) {
+                continue;
+            }
+            tested = Some(s);
+        }
         if D::ENABLED {
             let zf = match z_const {
                 Some(zf) => zf,
@@ -720,11 +744,7 @@ fn scalar_span<S: Shader, D: DepthTest, B: Blend>(
                 *d = zf;
             }
         }
-        let src = match c_uniform {
-            Some(c) => c,
-            None if S::SPAN_IS_PER_PIXEL => pack_color(shader.color(x, fy)),
-            None => run.get(i).copied().unwrap_or_default(),
-        };
+        let src = tested.unwrap_or_else(src_at);
         let dst = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
         let out = (t.blend.apply(src, dst) & mask) | (dst & !mask);
         px.copy_from_slice(&out.to_le_bytes());
@@ -825,22 +845,28 @@ fn fill_rows<S: Shader, D: DepthTest, B: Blend>(
         }
         let fy = y as f32;
         let zr = RowPlane::new(z, fy);
-        let mut x = lo;
-        while x <= hi {
-            let n = ((hi - x + 1) as usize).min(CHUNK);
-            let xs = x as usize;
-            let (Some(depth), Some(color)) = (
-                depth_row.get_mut(xs..xs + n),
-                color_row.get_mut(xs * 4..(xs + n) * 4),
-            ) else {
-                break;
-            };
-            let zs = &mut zbuf[..n];
-            span_depth::<D>(&zr, x, zs);
-            let cs = &mut cbuf[..n];
-            shader.span(x, fy, cs);
-            write_words::<D, B>(target, zs, cs, depth, color);
-            x += n as i64;
+        let mut run = |lo: i64, hi: i64| {
+            let mut x = lo;
+            while x <= hi {
+                let n = ((hi - x + 1) as usize).min(CHUNK);
+                let xs = x as usize;
+                let (Some(depth), Some(color)) = (
+                    depth_row.get_mut(xs..xs + n),
+                    color_row.get_mut(xs * 4..(xs + n) * 4),
+                ) else {
+                    break;
+                };
+                let zs = &mut zbuf[..n];
+                span_depth::<D>(&zr, x, zs);
+                let cs = &mut cbuf[..n];
+                shader.span(x, fy, cs);
+                write_words::<D, B>(target, zs, cs, depth, color);
+                x += n as i64;
+            }
+        };
+        match &target.polygon_stipple {
+            None => run(lo, hi),
+            Some(rows) => stipple_runs(rows, y, lo, hi, run),
         }
     }
 }

@@ -22,6 +22,9 @@ pub struct Vertex {
     /// Made by the clipper (its window position is then computed without fused
     /// multiply-adds, as Mesa's C clipper does; see `DrawState::window`).
     pub clipped: bool,
+    /// The edge flag (`glEdgeFlag`) current at the vertex: the polygon edge that starts
+    /// here is drawn in `GL_LINE` and `GL_POINT` polygon modes (GL 1.5 section 2.6.2).
+    pub edge: bool,
 }
 
 /// The transform and lighting state resolved for a run of vertices.
@@ -77,6 +80,7 @@ impl VertexSetup {
         let mut v = Vertex {
             clip,
             eye,
+            edge: true,
             ..Vertex::default()
         };
         match &self.lighting {

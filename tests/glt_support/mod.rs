@@ -49,6 +49,11 @@ impl Answer for u8 {
         (n % 2) as u8
     }
 }
+impl Answer for Option<String> {
+    fn answer(n: usize) -> Self {
+        (!n.is_multiple_of(3)).then(|| format!("s{n} \"q\""))
+    }
+}
 impl Answer for u32 {
     fn answer(n: usize) -> Self {
         [0, 0x0500, 0x0501, 0x0502][n % 4]
@@ -139,6 +144,8 @@ pub fn int_for(r: &mut Lcg, ty: Param) -> i64 {
         Param::Short => r.range(i16::MIN as i64, i16::MAX as i64),
         Param::Byte => r.range(-128, 127),
         Param::UByte => r.range(0, 255),
+        Param::UShort => r.range(0, 65535),
+        Param::UInt => r.below(1 << 32) as i64,
         _ => unreachable!(),
     }
 }
@@ -151,6 +158,8 @@ pub fn elem_value(r: &mut Lcg, e: Elem, exact: bool) -> f64 {
         Elem::I16 => r.range(i16::MIN as i64, i16::MAX as i64) as f64,
         Elem::I8 => r.range(-128, 127) as f64,
         Elem::U8 | Elem::Bool => r.range(0, 255) as f64,
+        Elem::U16 => r.range(0, 65535) as f64,
+        Elem::U32 => r.below(1 << 32) as f64,
     }
 }
 

@@ -117,7 +117,11 @@ pub fn compare_queries(ours: &[String], reference: &[String]) -> Vec<QueryDiff> 
     (0..ours.len().max(reference.len()))
         .filter_map(|i| {
             let (a, b) = (ours.get(i), reference.get(i));
-            (a != b).then(|| QueryDiff {
+            let agree = match (a, b) {
+                (Some(a), Some(b)) => glt::queries_agree(a, b),
+                _ => false,
+            };
+            (!agree).then(|| QueryDiff {
                 index: i,
                 ours: a.cloned(),
                 reference: b.cloned(),

@@ -27,6 +27,21 @@ macro_rules! c_param {
     (out [$t:ty]) => { *mut $t };
 }
 
+/// The C return type of a function whose Rust method returns `Self`: a string is
+/// `const GLubyte *` in C, the other types are the C types themselves.
+pub(crate) trait CRet {
+    type C;
+}
+impl CRet for GLenum {
+    type C = GLenum;
+}
+impl CRet for GLboolean {
+    type C = GLboolean;
+}
+impl CRet for Option<String> {
+    type C = *const GLubyte;
+}
+
 /// Turns a Rust argument into the value that stays alive across the C call.
 macro_rules! c_hold {
     ($min:ident, val, $p:ident) => {
@@ -88,6 +103,21 @@ macro_rules! mesa_method {
             self.read_pixels_guarded($($p),*)
         }
     };
+    (get_string $c:literal ($($p:ident : $k:ident $t:tt),*) $(-> $ret:ty)?) => {
+        fn get_string(&mut self, name: GLenum) -> Option<String> {
+            self.get_string_guarded(name)
+        }
+    };
+    (polygon_stipple $c:literal ($($p:ident : $k:ident $t:tt),*)) => {
+        fn polygon_stipple(&mut self, mask: &[GLubyte; 128]) {
+            self.stipple_transfer(crate::StippleTransfer::Unpack, &mut mask.clone())
+        }
+    };
+    (get_polygon_stipple $c:literal ($($p:ident : $k:ident $t:tt),*)) => {
+        fn get_polygon_stipple(&mut self, mask: &mut [GLubyte; 128]) {
+            self.stipple_transfer(crate::StippleTransfer::Pack, mask)
+        }
+    };
     ($method:ident $c:literal ($($p:ident : $k:ident $t:tt),*) $(-> $ret:ty)?) => {
         #[allow(unused_mut)]
         fn $method(&mut self, $(mut $p: minigl::gl_param_type!($k $t)),*) $(-> $ret)? {
@@ -120,7 +150,7 @@ macro_rules! define_mesa_gl {
         #[derive(Clone, Copy)]
         #[allow(dead_code)] // the GLU fields stay None
         pub(crate) struct GlFns {
-            $( pub(crate) $method: Option<unsafe extern "C" fn($(c_param!($kind $t)),*) $(-> $ret)?>, )*
+            $( pub(crate) $method: Option<unsafe extern "C" fn($(c_param!($kind $t)),*) $(-> <$ret as CRet>::C)?>, )*
         }
 
         impl GlFns {
@@ -138,7 +168,7 @@ macro_rules! define_mesa_gl {
                             Some(address) => Some(unsafe {
                                 std::mem::transmute::<
                                     *const c_void,
-                                    unsafe extern "C" fn($(c_param!($kind $t)),*) $(-> $ret)?,
+                                    unsafe extern "C" fn($(c_param!($kind $t)),*) $(-> <$ret as CRet>::C)?,
                                 >(address)
                             }),
                         },
@@ -149,6 +179,10 @@ macro_rules! define_mesa_gl {
 
         impl Gl for MesaContext {
             $( mesa_method! { $method $cname ($($p : $kind $t),*) $(-> $ret)? } )*
+
+            fn read_pixels_len(&mut self, width: GLsizei, height: GLsizei) -> usize {
+                self.pack_read_len(width, height)
+            }
         }
     };
 }

@@ -64,6 +64,19 @@ use std::sync::atomic::{AtomicU64, Ordering};
 const GL_RENDERER: GLenum = 0x1F01;
 const GL_VERSION: GLenum = 0x1F02;
 const GL_PACK_ALIGNMENT: GLenum = 0x0D05;
+const GL_PACK_ROW_LENGTH: GLenum = 0x0D02;
+const GL_PACK_SKIP_ROWS: GLenum = 0x0D03;
+const GL_PACK_SKIP_PIXELS: GLenum = 0x0D04;
+const GL_READ_BUFFER: GLenum = 0x0C02;
+const GL_FRONT: GLenum = 0x0404;
+/// The pack modes `read_color` resets, and GL's initial values of them.
+const PACK_NAMES: [GLenum; 4] = [
+    GL_PACK_ALIGNMENT,
+    GL_PACK_ROW_LENGTH,
+    GL_PACK_SKIP_ROWS,
+    GL_PACK_SKIP_PIXELS,
+];
+const PACK_DEFAULTS: [GLint; 4] = [4, 0, 0, 0];
 const GL_RGBA: GLenum = 0x1908;
 const GL_UNSIGNED_BYTE: GLenum = 0x1401;
 const GL_UNSIGNED_INT: GLenum = 0x1405;
@@ -79,6 +92,15 @@ const VARIABLE_LENGTH_GETS: [GLenum; 3] = [
 pub const MAX_SIZE: u32 = osmesa::MAX_SIZE;
 /// Largest temporary buffer `read_pixels` allocates to keep Mesa inside bounds.
 const READ_PIXELS_CAP: u128 = 1 << 28;
+
+/// The direction of a polygon-stipple transfer (see `MesaContext::stipple_transfer`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum StippleTransfer {
+    /// `glPolygonStipple`.
+    Unpack,
+    /// `glGetPolygonStipple`.
+    Pack,
+}
 
 /// How the context reaches Mesa.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -461,15 +483,117 @@ impl MesaContext {
         if !self.ensure_current() {
             return;
         }
-        // SAFETY: the driver's glPixelStorei, called with a valid pname and value while
-        // the context is current.
-        unsafe { (self.pixel_storei)(GL_PACK_ALIGNMENT, 4) };
+        // Read with GL's initial pack modes and the front buffer (the only one), then
+        // give the program its own back: a stream may have changed them.
+        let saved = PACK_NAMES.map(|p| {
+            let mut v = [0];
+            self.get_integerv(p, &mut v);
+            v[0]
+        });
+        let mut read_buffer = [0];
+        self.get_integerv(GL_READ_BUFFER, &mut read_buffer);
+        for (p, v) in PACK_NAMES.iter().zip(PACK_DEFAULTS) {
+            // SAFETY: the driver's glPixelStorei, called with a valid pname and value
+            // while the context is current.
+            unsafe { (self.pixel_storei)(*p, v) };
+        }
+        self.read_buffer(GL_FRONT);
         self.finish();
         let (w, h) = (
             self.options.width as GLsizei,
             self.options.height as GLsizei,
         );
         self.read_pixels_guarded(0, 0, w, h, format, ty, out);
+        for (p, v) in PACK_NAMES.iter().zip(saved) {
+            // SAFETY: as above, with the values the driver reported.
+            unsafe { (self.pixel_storei)(*p, v) };
+        }
+        self.read_buffer(read_buffer[0] as GLenum);
+    }
+
+    /// `glGetString`: the driver's string, `None` for NULL.
+    pub(crate) fn get_string_guarded(&mut self, name: GLenum) -> Option<String> {
+        if !self.ensure_current() {
+            return None;
+        }
+        let entry = self.fns.get_string?;
+        // SAFETY: the driver's glGetString with the context current; it returns NULL or
+        // a NUL-terminated string that stays valid at least until the next GL call.
+        unsafe {
+            let p = entry(name);
+            (!p.is_null()).then(|| CStr::from_ptr(p.cast()).to_string_lossy().into_owned())
+        }
+    }
+
+    /// `glPolygonStipple` (`Unpack`, from `mask`) or `glGetPolygonStipple` (`Pack`, into
+    /// `mask`) through a buffer as large as the driver's pixel-store modes make the
+    /// 32×32 bitmap, so that Mesa never reads or writes beyond client memory; the first
+    /// 128 bytes are `mask`'s.
+    pub(crate) fn stipple_transfer(&mut self, dir: StippleTransfer, mask: &mut [GLubyte; 128]) {
+        if !self.ensure_current() {
+            return;
+        }
+        let base: GLenum = match dir {
+            StippleTransfer::Unpack => 0x0CF2, // GL_UNPACK_ROW_LENGTH
+            StippleTransfer::Pack => 0x0D02,   // GL_PACK_ROW_LENGTH
+        };
+        // Row length, skipped rows, skipped pixels, alignment.
+        let [row_length, skip_rows, skip_pixels, alignment] = [0, 1, 2, 3].map(|k| {
+            let mut v = [0];
+            self.get_integerv(base + k, &mut v);
+            v[0].max(0) as u128
+        });
+        let row_bits = if row_length > 0 { row_length } else { 32 };
+        let stride = row_bits.div_ceil(8).div_ceil(alignment.max(1)) * alignment.max(1);
+        let extent = (skip_rows + 32) * stride + skip_pixels / 8 + 5;
+        if extent > READ_PIXELS_CAP {
+            // No client buffer of that size exists; Mesa would read or write beyond it.
+            return;
+        }
+        let mut buffer = vec![0u8; (extent as usize).max(mask.len())];
+        buffer[..mask.len()].copy_from_slice(mask);
+        match dir {
+            StippleTransfer::Unpack => {
+                if let Some(entry) = self.fns.polygon_stipple {
+                    // SAFETY: the driver's glPolygonStipple, with the context current,
+                    // reading at most `extent` bytes of `buffer` under its unpack modes.
+                    unsafe { entry(buffer.as_ptr()) };
+                }
+            }
+            StippleTransfer::Pack => {
+                if let Some(entry) = self.fns.get_polygon_stipple {
+                    // SAFETY: as above, writing at most `extent` bytes.
+                    unsafe { entry(buffer.as_mut_ptr()) };
+                    mask.copy_from_slice(&buffer[..128]);
+                }
+            }
+        }
+    }
+
+    /// The bytes `glReadPixels(…, width, height, GL_RGBA, GL_UNSIGNED_BYTE, …)` writes
+    /// under the driver's pack modes.
+    pub(crate) fn pack_read_len(&mut self, width: GLsizei, height: GLsizei) -> usize {
+        let [row_length, skip_pixels, skip_rows] = self.pack_layout();
+        let mut alignment = [4];
+        self.get_integerv(GL_PACK_ALIGNMENT, &mut alignment);
+        let pack = minigl::api::state::PixelStore {
+            row_length,
+            skip_pixels,
+            skip_rows,
+            alignment: alignment[0],
+            ..Default::default()
+        };
+        minigl::api::pixels::read_pixels_len(&pack, width, height).unwrap_or(usize::MAX)
+    }
+
+    /// The pack modes that move `glReadPixels`' output (row length, skipped pixels and
+    /// rows), as the driver holds them.
+    pub(crate) fn pack_layout(&mut self) -> [GLint; 3] {
+        [GL_PACK_ROW_LENGTH, GL_PACK_SKIP_PIXELS, GL_PACK_SKIP_ROWS].map(|p| {
+            let mut v = [0];
+            self.get_integerv(p, &mut v);
+            v[0].max(0)
+        })
     }
 
     /// `glReadPixels` into a buffer large enough for whatever Mesa may write, whatever
@@ -491,6 +615,7 @@ impl MesaContext {
         let Some(entry) = self.fns.read_pixels else {
             return;
         };
+        let pack = self.pack_layout();
         let extent = read_pixels_extent(
             x,
             y,
@@ -498,6 +623,7 @@ impl MesaContext {
             height,
             format,
             ty,
+            pack,
             self.options.width,
             self.options.height,
         );
@@ -567,9 +693,9 @@ fn bytes_per_pixel(format: GLenum, ty: GLenum) -> u128 {
 }
 
 /// One past the last byte `glReadPixels(x, y, width, height, format, ty)` can write
-/// into client memory for a `fb_width` × `fb_height` window, assuming the largest
-/// pack alignment (8); `None` when even the part inside the window needs more than
-/// [`READ_PIXELS_CAP`] bytes.
+/// into client memory for a `fb_width` × `fb_height` window, with the pack row length,
+/// skipped pixels and skipped rows `pack` and the largest pack alignment (8); `None`
+/// when even the part inside the window needs more than [`READ_PIXELS_CAP`] bytes.
 #[allow(clippy::too_many_arguments)]
 fn read_pixels_extent(
     x: GLint,
@@ -578,6 +704,7 @@ fn read_pixels_extent(
     height: GLsizei,
     format: GLenum,
     ty: GLenum,
+    pack: [GLint; 3],
     fb_width: u32,
     fb_height: u32,
 ) -> Option<u128> {
@@ -586,8 +713,11 @@ fn read_pixels_extent(
     }
     let bpp = bytes_per_pixel(format, ty);
     let (w, h) = (width as u128, height as u128);
-    let stride = (w * bpp).div_ceil(8) * 8;
-    let full = (h - 1) * stride + w * bpp;
+    let [row_length, skip_pixels, skip_rows] = pack.map(|v| v.max(0) as u128);
+    let row_pixels = if row_length > 0 { row_length } else { w };
+    let stride = (row_pixels * bpp).div_ceil(8) * 8;
+    let start = skip_rows * stride + skip_pixels * bpp;
+    let full = start + (h - 1) * stride + w * bpp;
     if full <= READ_PIXELS_CAP {
         return Some(full);
     }
@@ -603,7 +733,7 @@ fn read_pixels_extent(
     }
     let last_row = (y1 - 1 - y) as u128;
     let row_end = (x1 - x) as u128 * bpp;
-    let clipped = last_row * stride + row_end;
+    let clipped = start + last_row * stride + row_end;
     (clipped <= READ_PIXELS_CAP).then_some(clipped)
 }
 
@@ -625,29 +755,44 @@ mod tests {
     fn read_pixels_extent_covers_rows_and_alignment() {
         // 3 RGB pixels = 9 bytes, padded to 16 per row at alignment 8; last row unpadded.
         assert_eq!(
-            read_pixels_extent(0, 0, 3, 2, 0x1907, 0x1401, 4, 4),
+            read_pixels_extent(0, 0, 3, 2, 0x1907, 0x1401, [0; 3], 4, 4),
             Some(16 + 9)
         );
         assert_eq!(
-            read_pixels_extent(0, 0, 0, 5, GL_RGBA, GL_UNSIGNED_BYTE, 4, 4),
+            read_pixels_extent(0, 0, 0, 5, GL_RGBA, GL_UNSIGNED_BYTE, [0; 3], 4, 4),
             Some(0)
         );
         assert_eq!(
-            read_pixels_extent(0, 0, -1, 5, GL_RGBA, GL_UNSIGNED_BYTE, 4, 4),
+            read_pixels_extent(0, 0, -1, 5, GL_RGBA, GL_UNSIGNED_BYTE, [0; 3], 4, 4),
             Some(0)
         );
+        // Row length 5 and one skipped row: the second row starts at 24, after 8.
+        assert_eq!(
+            read_pixels_extent(0, 0, 1, 2, GL_RGBA, GL_UNSIGNED_BYTE, [5, 0, 1], 4, 4),
+            Some(24 + 24 + 4)
+        );
         // Unknown format and type: 16 bytes a pixel.
-        assert_eq!(read_pixels_extent(0, 0, 2, 1, 0, 0, 4, 4), Some(32));
+        assert_eq!(read_pixels_extent(0, 0, 2, 1, 0, 0, [0; 3], 4, 4), Some(32));
     }
 
     #[test]
     fn huge_read_pixels_is_clipped_to_the_window() {
         let (w, h) = (1 << 30, 1 << 30);
-        let n = read_pixels_extent(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, 4, 4);
+        let n = read_pixels_extent(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, [0; 3], 4, 4);
         assert_eq!(n, None, "4 rows of a 4 GiB stride do not fit the cap");
-        let n = read_pixels_extent(0, 0, 1 << 27, 1, GL_RGBA, GL_UNSIGNED_BYTE, 4, 4);
+        let n = read_pixels_extent(0, 0, 1 << 27, 1, GL_RGBA, GL_UNSIGNED_BYTE, [0; 3], 4, 4);
         assert_eq!(n, Some(16), "one row: only the 4 pixels inside the window");
-        let n = read_pixels_extent(8, 0, 1 << 26, 1 << 26, GL_RGBA, GL_UNSIGNED_BYTE, 4, 4);
+        let n = read_pixels_extent(
+            8,
+            0,
+            1 << 26,
+            1 << 26,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            [0; 3],
+            4,
+            4,
+        );
         assert_eq!(n, Some(0), "starts right of the window");
     }
 }

@@ -10,10 +10,12 @@ use std::collections::HashSet;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+mod classic;
 mod extreme;
 mod lecture;
 mod lighting;
 mod primitives;
+mod programs;
 mod raster;
 mod state;
 
@@ -76,6 +78,14 @@ impl Builder {
             header,
             body: String::new(),
         }
+    }
+
+    /// Changes the comparison class.
+    pub fn class(mut self, class: Class) -> Builder {
+        let old = format!("# class: {}\n", self.class);
+        self.header = self.header.replacen(&old, &format!("# class: {class}\n"), 1);
+        self.class = class;
+        self
     }
 
     /// Records why the case is not EXACT or SHADED (a spec section).
@@ -290,6 +300,8 @@ pub fn generate(seed: u64) -> Vec<GenCase> {
     all.extend(state::cases());
     all.extend(extreme::cases());
     all.extend(lecture::cases());
+    all.extend(programs::cases());
+    all.extend(classic::cases());
     all
 }
 
