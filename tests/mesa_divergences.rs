@@ -78,3 +78,67 @@ fn nested_pop_attrib_restores_the_current_colour() {
     assert_eq!(c, [0.0, 0.0, 1.0, 1.0]);
     assert_eq!(gl.get_error(), GL_NO_ERROR);
 }
+
+/// Enabling `GL_COLOR_MATERIAL` copies the current colour into the tracked parameters
+/// (GL 1.5 section 2.14.3: they "track the current color at all times"), except one set
+/// by glMaterial since the immediate-mode vertex was last flushed: Mesa 22.3 keeps that
+/// pending value (measured: a grey diffuse material set before the enable stays grey
+/// while the untouched ambient takes the colour) until a `glColor` call updates it.
+#[test]
+fn enabling_colour_material_keeps_the_material_until_a_colour_call() {
+    use minigl::gl::*;
+    use minigl::{Context, Gl};
+    let draw = |gl: &mut Context| {
+        gl.normal3f(0.0, 0.0, 1.0);
+        gl.begin(GL_QUADS);
+        gl.vertex2f(-1.0, -1.0);
+        gl.vertex2f(1.0, -1.0);
+        gl.vertex2f(1.0, 1.0);
+        gl.vertex2f(-1.0, 1.0);
+        gl.end();
+        gl.color_buffer()[..4].to_vec()
+    };
+    let mut gl = Context::new(4, 4).unwrap();
+    gl.enable(GL_LIGHTING);
+    gl.enable(GL_LIGHT0);
+    gl.materialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, &[0.5, 0.5, 0.5, 1.0]);
+    gl.color_material(GL_FRONT_AND_BACK, GL_DIFFUSE);
+    gl.enable(GL_COLOR_MATERIAL);
+    // Ambient 0.2 * 0.2 (model ambient times the default material ambient) + 0.5 diffuse.
+    let grey = (((0.2f32 * 0.2 + 0.5) * 255.0).round()) as u8;
+    assert_eq!(draw(&mut gl), [grey, grey, grey, 255]);
+    let mut m = [0.0f32; 4];
+    gl.get_materialfv(GL_FRONT, GL_DIFFUSE, &mut m);
+    assert_eq!(m, [0.5, 0.5, 0.5, 1.0]);
+    gl.color3f(1.0, 0.0, 0.0);
+    let red = draw(&mut gl);
+    assert_eq!(red[0], 255);
+    assert_eq!(red[1], (0.2f32 * 0.2 * 255.0).round() as u8);
+}
+
+/// Without a pending glMaterial, the enable copies the colour at once (Mesa 22.3, measured:
+/// `glColor3f(0.9, 0.8, 0.1)` then `glEnable(GL_COLOR_MATERIAL)` draws yellow).
+#[test]
+fn enabling_colour_material_copies_the_current_colour() {
+    use minigl::gl::*;
+    use minigl::{Context, Gl};
+    let mut gl = Context::new(4, 4).unwrap();
+    gl.enable(GL_LIGHTING);
+    gl.enable(GL_LIGHT0);
+    gl.color3f(0.9, 0.8, 0.1);
+    gl.enable(GL_COLOR_MATERIAL);
+    let mut m = [0.0f32; 4];
+    gl.get_materialfv(GL_FRONT, GL_DIFFUSE, &mut m);
+    assert_eq!(m, [0.9, 0.8, 0.1, 1.0]);
+    gl.get_materialfv(GL_BACK, GL_AMBIENT, &mut m);
+    assert_eq!(m, [0.9, 0.8, 0.1, 1.0]);
+    // The default mode tracks ambient and diffuse; a glMaterial before the enable keeps
+    // only the parameter it set.
+    let mut gl = Context::new(4, 4).unwrap();
+    gl.materialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, &[0.5, 0.5, 0.5, 1.0]);
+    gl.enable(GL_COLOR_MATERIAL);
+    gl.get_materialfv(GL_FRONT, GL_DIFFUSE, &mut m);
+    assert_eq!(m, [0.5, 0.5, 0.5, 1.0]);
+    gl.get_materialfv(GL_FRONT, GL_AMBIENT, &mut m);
+    assert_eq!(m, [1.0, 1.0, 1.0, 1.0]);
+}

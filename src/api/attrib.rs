@@ -107,7 +107,7 @@ impl Context {
         if material_on {
             // Mesa's pop calls glEnable(GL_COLOR_MATERIAL), which tracks the current
             // colour at once (GL 1.5 section 2.14.3).
-            self.apply_color_material();
+            self.apply_color_material(true);
         }
         let st = &mut self.state;
         if has(GL_HINT_BIT) {

@@ -2,7 +2,10 @@
 //! context itself, errors, and `glBegin`/`glEnd` with vertex specification (GL 1.5
 //! section 2.6); each other group of GL calls lives in its own file of this module.
 
+use super::display_list::DisplayLists;
+use super::immediate::{Cut, Immediate};
 use super::state::State;
+use super::vertex_array::ClientState;
 use crate::framebuffer::{Framebuffer, MAX_VIEWPORT_DIM};
 use crate::gl::*;
 use crate::pipeline::{self, vertex::Vertex, vertex::VertexSetup};
@@ -99,6 +102,29 @@ impl std::fmt::Debug for UnmodelledPolicy {
     }
 }
 
+/// A draw that would read past the end of its client memory (a vertex array, the
+/// indices or the list names): it draws nothing and sets `GL_INVALID_OPERATION`; the
+/// first one is kept and reported by [`Context::memory_error`].
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct MemoryError {
+    /// The GL function called.
+    pub function: &'static str,
+    /// What it would have read.
+    pub detail: String,
+}
+
+impl std::fmt::Display for MemoryError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{} reads past the end of its client memory: {}",
+            self.function, self.detail
+        )
+    }
+}
+
+impl std::error::Error for MemoryError {}
+
 /// An OpenGL 1.x context rendering into its own RGBA8 + 24-bit depth framebuffer.
 ///
 /// All GL calls are methods of the [`Gl`](crate::Gl) trait, named as in C without the
@@ -126,7 +152,15 @@ pub struct Context {
     pub(crate) error: GLenum,
     /// `Some(mode)` between `glBegin` and `glEnd`.
     pub(crate) begin_mode: Option<GLenum>,
+    /// The open primitive's current piece (see [`super::immediate`]).
     pub(crate) vertices: Vec<Vertex>,
+    /// Where Mesa's immediate-mode buffer cuts long primitives.
+    pub(crate) imm: Immediate,
+    /// Vertex arrays and the client attribute stack.
+    pub(crate) client: ClientState,
+    /// Display lists.
+    pub(crate) lists: DisplayLists,
+    pub(crate) memory_error: Option<MemoryError>,
     /// Resolved per-vertex state, rebuilt after any state change.
     pub(crate) vertex_setup: Option<VertexSetup>,
     /// Unmodelled calls (the first [`MAX_UNMODELLED_KEPT`]) and how many there were.
@@ -140,11 +174,17 @@ pub struct Context {
     /// Rendering profile and rasterizer threads (`crate::profile`).
     pub(crate) profile: crate::profile::Profile,
     pub(crate) threads: usize,
+    /// GLU's and GLUT's state for the `glu_*`/`glut_*` calls.
+    pub(crate) utility: crate::utility::UtilityState,
+    /// False for a window without a depth buffer: the depth test then always passes and
+    /// nothing is written (GL 1.5 section 4.1.5), as for an OSMesa or GLUT window made
+    /// without depth bits.
+    pub(crate) has_depth: bool,
+    /// A colour call since the last state change: Mesa's vertices then carry a colour
+    /// attribute, which decides whether flat shading leaves llvmpipe a constant
+    /// fragment input (`primitive::Path`).
+    pub(crate) color_in_batch: bool,
 }
-
-/// Most vertices one `glBegin`/`glEnd` may hold (about 1.2 GiB of vertex data);
-/// more sets `GL_OUT_OF_MEMORY` and the primitive is not drawn.
-pub const MAX_VERTICES_PER_PRIMITIVE: usize = 1 << 24;
 
 impl Context {
     /// A context with a `width` × `height` framebuffer, all zero colour and depth 1.0,
@@ -162,7 +202,12 @@ impl Context {
             error: GL_NO_ERROR,
             begin_mode: None,
             vertices: Vec::new(),
+            imm: Immediate::default(),
+            client: ClientState::default(),
+            lists: DisplayLists::default(),
+            memory_error: None,
             vertex_setup: None,
+            utility: crate::utility::UtilityState::default(),
             unmodelled: Vec::new(),
             unmodelled_count: 0,
             unmodelled_policy: UnmodelledPolicy::Record,
@@ -170,7 +215,46 @@ impl Context {
             attrib_stack: Vec::new(),
             profile: crate::profile::Profile::Exact,
             threads: 1,
+            has_depth: true,
+            color_in_batch: false,
         })
+    }
+
+    /// Gives the window a new `width` × `height` framebuffer (all zero colour, depth 1.0),
+    /// keeping every GL state, the viewport and scissor box included, as a window system
+    /// does when the drawable behind a context changes size. Errors as [`Context::new`].
+    pub fn resize(&mut self, width: u32, height: u32) -> Result<(), ContextError> {
+        if width == 0 || height == 0 {
+            return Err(ContextError::ZeroSize { width, height });
+        }
+        if width > MAX_VIEWPORT_DIM || height > MAX_VIEWPORT_DIM {
+            return Err(ContextError::TooLarge { width, height });
+        }
+        if (width, height) != (self.fb.width, self.fb.height) {
+            self.fb = Framebuffer::new(width, height);
+        }
+        Ok(())
+    }
+
+    /// Whether the window has a depth buffer (true unless [`Context::set_depth_buffer`]
+    /// removed it).
+    pub fn has_depth_buffer(&self) -> bool {
+        self.has_depth
+    }
+
+    /// Gives the window a depth buffer or takes it away. Without one, `GL_DEPTH_BITS` is 0,
+    /// the depth test passes every fragment and writes nothing, and clearing depth does
+    /// nothing (GL 1.5 section 4.1.5: "if there is no depth buffer, it is as if the depth
+    /// test always passes").
+    pub fn set_depth_buffer(&mut self, present: bool) {
+        self.has_depth = present;
+        self.invalidate();
+    }
+
+    /// The depth buffer for writing by a window system that hands it to its user
+    /// (`OSMesaGetDepthBuffer`), 24-bit values, bottom row first.
+    pub fn depth_buffer_mut(&mut self) -> &mut [u32] {
+        &mut self.fb.depth
     }
 
     /// Framebuffer width.
@@ -204,6 +288,11 @@ impl Context {
         image::RgbaImage::from_raw(w, h, top_down).expect("buffer has width*height*4 bytes")
     }
 
+    /// True between `glBegin` and `glEnd`.
+    pub fn inside_primitive(&self) -> bool {
+        self.begin_mode.is_some()
+    }
+
     /// The first call that asked for GL outside the modelled subset, if any (the same as
     /// [`Gl::unmodelled`](crate::Gl::unmodelled), without the trait in scope).
     pub fn unmodelled(&self) -> Option<&Unmodelled> {
@@ -223,6 +312,16 @@ impl Context {
     /// ```
     pub fn set_unmodelled_policy(&mut self, policy: UnmodelledPolicy) {
         self.unmodelled_policy = policy;
+    }
+
+    /// True between `glBegin` and `glEnd`.
+    pub fn inside_begin_end_state(&self) -> bool {
+        self.begin_mode.is_some()
+    }
+
+    /// The first draw that would have read past the end of its client memory, if any.
+    pub fn memory_error(&self) -> Option<&MemoryError> {
+        self.memory_error.as_ref()
     }
 
     /// The GL state (read-only), for tools and tests.
@@ -266,6 +365,9 @@ impl Context {
     /// Marks derived per-vertex state stale after a state change.
     pub(crate) fn invalidate(&mut self) {
         self.vertex_setup = None;
+        // A state change ends Mesa's batch of vertices (`vbo_exec_FlushVertices`
+        // resets its vertex format).
+        self.color_in_batch = false;
     }
 
     pub(crate) fn begin_impl(&mut self, mode: GLenum) {
@@ -278,6 +380,7 @@ impl Context {
         }
         self.begin_mode = Some(mode);
         self.vertices.clear();
+        self.imm.begin(mode);
     }
 
     pub(crate) fn end_impl(&mut self) {
@@ -285,34 +388,81 @@ impl Context {
             self.set_error(GL_INVALID_OPERATION);
             return;
         };
-        let verts = std::mem::take(&mut self.vertices);
-        if verts.len() > MAX_VERTICES_PER_PRIMITIVE {
-            self.set_error(GL_OUT_OF_MEMORY);
+        let loop_tail = self.imm.end();
+        let mut verts = std::mem::take(&mut self.vertices);
+        if loop_tail {
+            // The last piece of a cut line loop: a strip from the piece's second vertex
+            // back to the loop's first (vbo_exec_End).
+            if let Some(&first) = verts.first() {
+                verts.push(first);
+            }
+            self.draw_piece(GL_LINE_STRIP, &verts[1.min(verts.len())..]);
         } else {
-            let ds = self.draw_state();
-            pipeline::draw(&mut self.fb, &ds, mode, &verts);
+            self.draw_piece(mode, &verts);
         }
         self.vertices = verts;
         self.vertices.clear();
     }
 
-    /// `glVertex4f`: runs the per-vertex stage with the current colour and normal.
-    pub(crate) fn vertex_impl(&mut self, x: f32, y: f32, z: f32, w: f32) {
+    /// Draws one piece of a primitive: one draw of the pipeline.
+    fn draw_piece(&mut self, mode: GLenum, verts: &[Vertex]) {
+        if verts.is_empty() {
+            return;
+        }
+        let ds = self.draw_state();
+        pipeline::draw(&mut self.fb, &ds, mode, verts);
+    }
+
+    /// Draws the open primitive's piece as `cut` says and keeps the vertices it carries.
+    fn apply_cut(&mut self, cut: Cut) {
+        let verts = std::mem::take(&mut self.vertices);
+        let end = (cut.start + cut.count).min(verts.len());
+        self.draw_piece(cut.mode, &verts[cut.start.min(end)..end]);
+        let mut next = verts;
+        let keep = cut.carry.indices(next.len());
+        for (k, &i) in keep.iter().enumerate() {
+            next[k] = next[i];
+        }
+        next.truncate(keep.len());
+        self.vertices = next;
+    }
+
+    /// A vertex attribute other than the position was set with `n` components.
+    pub(crate) fn note_attr(&mut self, slot: usize, n: u32) {
+        if let Some(cut) = self.imm.attr(slot, n, self.vertices.len()) {
+            self.apply_cut(cut);
+        }
+    }
+
+    /// The per-vertex stage for object position `p` with the current colour and normal.
+    pub(crate) fn process_vertex(&mut self, p: [f32; 4]) -> Vertex {
+        if self.vertex_setup.is_none() {
+            self.vertex_setup = Some(self.resolve_vertex_setup());
+        }
+        let setup = self.vertex_setup.as_ref().expect("just resolved");
+        setup.process(p, self.state.color, self.state.normal)
+    }
+
+    /// `glVertex` with `size` components given: runs the per-vertex stage with the
+    /// current colour and normal; a full buffer draws the piece so far.
+    pub(crate) fn vertex_impl(&mut self, x: f32, y: f32, z: f32, w: f32, size: u32) {
         if self.begin_mode.is_none() {
             // GL 1.5 section 2.7: a vertex outside Begin/End has undefined effect; minigl,
             // like Mesa, ignores it without an error.
             return;
         }
-        if self.vertices.len() > MAX_VERTICES_PER_PRIMITIVE {
-            return;
+        let (before, full) = self.imm.vertex(size, self.vertices.len());
+        if let Some(cut) = before {
+            self.apply_cut(cut);
         }
-        if self.vertex_setup.is_none() {
-            self.vertex_setup = Some(self.resolve_vertex_setup());
-        }
-        let setup = self.vertex_setup.as_ref().expect("just resolved");
-        let mut v = setup.process([x, y, z, w], self.state.color, self.state.normal);
+        let mut v = self.process_vertex([x, y, z, w]);
         v.edge = self.state.edge_flag;
         self.vertices.push(v);
+        if full {
+            if let Some(cut) = self.imm.full(self.vertices.len()) {
+                self.apply_cut(cut);
+            }
+        }
     }
 
     /// `glRect` (GL 1.5 section 2.9), issued as Mesa issues it: `glBegin(GL_QUADS)`, the
@@ -323,7 +473,7 @@ impl Context {
         }
         self.begin_impl(GL_QUADS);
         for (x, y) in [(x1, y1), (x2, y1), (x2, y2), (x1, y2)] {
-            self.vertex_impl(x, y, 0.0, 1.0);
+            self.vertex_impl(x, y, 0.0, 1.0, 2);
         }
         self.end_impl();
     }

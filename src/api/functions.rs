@@ -2,8 +2,10 @@
 //! trait, the recorder and the Mesa replayer.
 //!
 //! Each entry is `method "glName" (param: KIND TYPE, ...) -> RET;` where KIND is
-//! `val` (a scalar passed by value), `in` (a `const T *` array, `&[T]` in Rust) or
-//! `out` (a `T *` result array, `&mut [T]` in Rust). `for_each_gl_function!(m)`
+//! `val` (a scalar passed by value), `in` (a `const T *` array, `&[T]` in Rust),
+//! `out` (a `T *` result array, `&mut [T]` in Rust), `mem` (a `const GLvoid *` that GL
+//! reads as client memory, [`&ClientMemory`](crate::gl::ClientMemory) in Rust) or `mems`
+//! (`const GLvoid *const *`, `&[ClientMemory]`). `for_each_gl_function!(m)`
 //! calls the macro `m!` once with the whole list, so every consumer sees the same
 //! functions with the same C types, in the same order as
 //! [`SIGNATURES`](crate::glt::SIGNATURES).
@@ -91,6 +93,22 @@ macro_rules! for_each_gl_function {
             rectiv "glRectiv" (v1: in [GLint; 2], v2: in [GLint; 2]);
             rectfv "glRectfv" (v1: in [GLfloat; 2], v2: in [GLfloat; 2]);
             rectdv "glRectdv" (v1: in [GLdouble; 2], v2: in [GLdouble; 2]);
+            vertex_pointer "glVertexPointer" (size: val GLint, ty: val GLenum, stride: val GLsizei, pointer: mem ClientMemory);
+            normal_pointer "glNormalPointer" (ty: val GLenum, stride: val GLsizei, pointer: mem ClientMemory);
+            color_pointer "glColorPointer" (size: val GLint, ty: val GLenum, stride: val GLsizei, pointer: mem ClientMemory);
+            edge_flag_pointer "glEdgeFlagPointer" (stride: val GLsizei, pointer: mem ClientMemory);
+            tex_coord_pointer "glTexCoordPointer" (size: val GLint, ty: val GLenum, stride: val GLsizei, pointer: mem ClientMemory);
+            enable_client_state "glEnableClientState" (array: val GLenum);
+            disable_client_state "glDisableClientState" (array: val GLenum);
+            array_element "glArrayElement" (i: val GLint);
+            draw_arrays "glDrawArrays" (mode: val GLenum, first: val GLint, count: val GLsizei);
+            draw_elements "glDrawElements" (mode: val GLenum, count: val GLsizei, ty: val GLenum, indices: mem ClientMemory);
+            draw_range_elements "glDrawRangeElements" (mode: val GLenum, start: val GLuint, end: val GLuint, count: val GLsizei, ty: val GLenum, indices: mem ClientMemory);
+            multi_draw_arrays "glMultiDrawArrays" (mode: val GLenum, first: in [GLint], count: in [GLsizei], drawcount: val GLsizei);
+            multi_draw_elements "glMultiDrawElements" (mode: val GLenum, count: in [GLsizei], ty: val GLenum, indices: mems ClientMemory, drawcount: val GLsizei);
+            interleaved_arrays "glInterleavedArrays" (format: val GLenum, stride: val GLsizei, pointer: mem ClientMemory);
+            push_client_attrib "glPushClientAttrib" (mask: val GLbitfield);
+            pop_client_attrib "glPopClientAttrib" ();
             matrix_mode "glMatrixMode" (mode: val GLenum);
             load_identity "glLoadIdentity" ();
             load_matrixf "glLoadMatrixf" (m: in [GLfloat; 16]);
@@ -152,6 +170,14 @@ macro_rules! for_each_gl_function {
             pixel_storei "glPixelStorei" (pname: val GLenum, param: val GLint);
             pixel_storef "glPixelStoref" (pname: val GLenum, param: val GLfloat);
             read_pixels "glReadPixels" (x: val GLint, y: val GLint, width: val GLsizei, height: val GLsizei, format: val GLenum, ty: val GLenum, pixels: out [GLubyte]);
+            new_list "glNewList" (list: val GLuint, mode: val GLenum);
+            end_list "glEndList" ();
+            call_list "glCallList" (list: val GLuint);
+            call_lists "glCallLists" (n: val GLsizei, ty: val GLenum, lists: mem ClientMemory);
+            list_base "glListBase" (base: val GLuint);
+            gen_lists "glGenLists" (range: val GLsizei) -> GLuint;
+            delete_lists "glDeleteLists" (list: val GLuint, range: val GLsizei);
+            is_list "glIsList" (list: val GLuint) -> GLboolean;
             flush "glFlush" ();
             finish "glFinish" ();
             push_attrib "glPushAttrib" (mask: val GLbitfield);
@@ -170,9 +196,68 @@ macro_rules! for_each_gl_function {
             get_materialfv "glGetMaterialfv" (face: val GLenum, pname: val GLenum, params: out [GLfloat]);
             get_materialiv "glGetMaterialiv" (face: val GLenum, pname: val GLenum, params: out [GLint]);
             get_clip_plane "glGetClipPlane" (plane: val GLenum, equation: out [GLdouble; 4]);
-            glu_perspective "gluPerspective" (fovy: val GLdouble, aspect: val GLdouble, near: val GLdouble, far: val GLdouble);
-            glu_look_at "gluLookAt" (eye_x: val GLdouble, eye_y: val GLdouble, eye_z: val GLdouble, center_x: val GLdouble, center_y: val GLdouble, center_z: val GLdouble, up_x: val GLdouble, up_y: val GLdouble, up_z: val GLdouble);
-            glu_ortho2d "gluOrtho2D" (left: val GLdouble, right: val GLdouble, bottom: val GLdouble, top: val GLdouble);
+            tex_coord2f "glTexCoord2f" (s: val GLfloat, t: val GLfloat);
+        }
+    };
+}
+
+/// Calls `$m! { entries }` with every modelled GLU and GLUT function, in the order
+/// of [`SIGNATURES`](crate::glt::SIGNATURES). Each entry is that of
+/// [`for_each_gl_function!`] followed by `=> path;`: the function that implements
+/// the call on any [`Gl`](crate::Gl), called as `path(gl, args…)`. These become
+/// provided methods of the trait, so a `Gl` implements them by implementing GL; the
+/// [`Recorder`](crate::glt::Recorder) overrides them to record the call itself.
+#[macro_export]
+macro_rules! for_each_utility_function {
+    ($m:ident) => {
+        $m! {
+            glu_perspective "gluPerspective" (fovy: val GLdouble, aspect: val GLdouble, near: val GLdouble, far: val GLdouble) => $crate::glu::perspective;
+            glu_look_at "gluLookAt" (eye_x: val GLdouble, eye_y: val GLdouble, eye_z: val GLdouble, center_x: val GLdouble, center_y: val GLdouble, center_z: val GLdouble, up_x: val GLdouble, up_y: val GLdouble, up_z: val GLdouble) => $crate::glu::look_at;
+            glu_ortho2d "gluOrtho2D" (left: val GLdouble, right: val GLdouble, bottom: val GLdouble, top: val GLdouble) => $crate::glu::ortho2d;
+            glu_pick_matrix "gluPickMatrix" (x: val GLdouble, y: val GLdouble, width: val GLdouble, height: val GLdouble, viewport: in [GLint; 4]) => $crate::glu::pick_matrix;
+            glu_project "gluProject" (obj_x: val GLdouble, obj_y: val GLdouble, obj_z: val GLdouble, model: in [GLdouble; 16], proj: in [GLdouble; 16], viewport: in [GLint; 4], win: out [GLdouble; 3]) -> GLint => $crate::glu::handles::project_into;
+            glu_un_project "gluUnProject" (win_x: val GLdouble, win_y: val GLdouble, win_z: val GLdouble, model: in [GLdouble; 16], proj: in [GLdouble; 16], viewport: in [GLint; 4], obj: out [GLdouble; 3]) -> GLint => $crate::glu::handles::unproject_into;
+            glu_un_project4 "gluUnProject4" (win_x: val GLdouble, win_y: val GLdouble, win_z: val GLdouble, clip_w: val GLdouble, model: in [GLdouble; 16], proj: in [GLdouble; 16], viewport: in [GLint; 4], near: val GLdouble, far: val GLdouble, obj: out [GLdouble; 4]) -> GLint => $crate::glu::handles::unproject4_into;
+            glu_error_string "gluErrorString" (code: val GLenum) -> Option<&'static str> => $crate::glu::handles::error_string_of;
+            glu_get_string "gluGetString" (name: val GLenum) -> Option<&'static str> => $crate::glu::handles::get_string_of;
+            glu_new_quadric "gluNewQuadric" () -> GLuint => $crate::glu::handles::new_quadric;
+            glu_quadric_normals "gluQuadricNormals" (quad: val GLuint, normals: val GLenum) => $crate::glu::handles::quadric_normals;
+            glu_quadric_orientation "gluQuadricOrientation" (quad: val GLuint, orientation: val GLenum) => $crate::glu::handles::quadric_orientation;
+            glu_quadric_draw_style "gluQuadricDrawStyle" (quad: val GLuint, style: val GLenum) => $crate::glu::handles::quadric_draw_style;
+            glu_quadric_texture "gluQuadricTexture" (quad: val GLuint, texture: val GLboolean) => $crate::glu::handles::quadric_texture;
+            glu_sphere "gluSphere" (quad: val GLuint, radius: val GLdouble, slices: val GLint, stacks: val GLint) => $crate::glu::handles::sphere_of;
+            glu_cylinder "gluCylinder" (quad: val GLuint, base: val GLdouble, top: val GLdouble, height: val GLdouble, slices: val GLint, stacks: val GLint) => $crate::glu::handles::cylinder_of;
+            glu_disk "gluDisk" (quad: val GLuint, inner: val GLdouble, outer: val GLdouble, slices: val GLint, loops: val GLint) => $crate::glu::handles::disk_of;
+            glu_partial_disk "gluPartialDisk" (quad: val GLuint, inner: val GLdouble, outer: val GLdouble, slices: val GLint, loops: val GLint, start: val GLdouble, sweep: val GLdouble) => $crate::glu::handles::partial_disk_of;
+            glu_delete_quadric "gluDeleteQuadric" (quad: val GLuint) => $crate::glu::handles::delete_quadric;
+            glut_solid_sphere "glutSolidSphere" (radius: val GLdouble, slices: val GLint, stacks: val GLint) => $crate::glut::solid_sphere;
+            glut_wire_sphere "glutWireSphere" (radius: val GLdouble, slices: val GLint, stacks: val GLint) => $crate::glut::wire_sphere;
+            glut_solid_cone "glutSolidCone" (base: val GLdouble, height: val GLdouble, slices: val GLint, stacks: val GLint) => $crate::glut::solid_cone;
+            glut_wire_cone "glutWireCone" (base: val GLdouble, height: val GLdouble, slices: val GLint, stacks: val GLint) => $crate::glut::wire_cone;
+            glut_solid_cylinder "glutSolidCylinder" (radius: val GLdouble, height: val GLdouble, slices: val GLint, stacks: val GLint) => $crate::glut::solid_cylinder;
+            glut_wire_cylinder "glutWireCylinder" (radius: val GLdouble, height: val GLdouble, slices: val GLint, stacks: val GLint) => $crate::glut::wire_cylinder;
+            glut_solid_torus "glutSolidTorus" (inner: val GLdouble, outer: val GLdouble, sides: val GLint, rings: val GLint) => $crate::glut::solid_torus;
+            glut_wire_torus "glutWireTorus" (inner: val GLdouble, outer: val GLdouble, sides: val GLint, rings: val GLint) => $crate::glut::wire_torus;
+            glut_solid_cube "glutSolidCube" (size: val GLdouble) => $crate::glut::solid_cube;
+            glut_wire_cube "glutWireCube" (size: val GLdouble) => $crate::glut::wire_cube;
+            glut_solid_teapot "glutSolidTeapot" (size: val GLdouble) => $crate::glut::solid_teapot;
+            glut_wire_teapot "glutWireTeapot" (size: val GLdouble) => $crate::glut::wire_teapot;
+            glut_solid_teacup "glutSolidTeacup" (size: val GLdouble) => $crate::glut::solid_teacup;
+            glut_wire_teacup "glutWireTeacup" (size: val GLdouble) => $crate::glut::wire_teacup;
+            glut_solid_teaspoon "glutSolidTeaspoon" (size: val GLdouble) => $crate::glut::solid_teaspoon;
+            glut_wire_teaspoon "glutWireTeaspoon" (size: val GLdouble) => $crate::glut::wire_teaspoon;
+            glut_solid_tetrahedron "glutSolidTetrahedron" () => $crate::glut::solid_tetrahedron;
+            glut_wire_tetrahedron "glutWireTetrahedron" () => $crate::glut::wire_tetrahedron;
+            glut_solid_octahedron "glutSolidOctahedron" () => $crate::glut::solid_octahedron;
+            glut_wire_octahedron "glutWireOctahedron" () => $crate::glut::wire_octahedron;
+            glut_solid_dodecahedron "glutSolidDodecahedron" () => $crate::glut::solid_dodecahedron;
+            glut_wire_dodecahedron "glutWireDodecahedron" () => $crate::glut::wire_dodecahedron;
+            glut_solid_icosahedron "glutSolidIcosahedron" () => $crate::glut::solid_icosahedron;
+            glut_wire_icosahedron "glutWireIcosahedron" () => $crate::glut::wire_icosahedron;
+            glut_solid_rhombic_dodecahedron "glutSolidRhombicDodecahedron" () => $crate::glut::solid_rhombic_dodecahedron;
+            glut_wire_rhombic_dodecahedron "glutWireRhombicDodecahedron" () => $crate::glut::wire_rhombic_dodecahedron;
+            glut_solid_sierpinski_sponge "glutSolidSierpinskiSponge" (levels: val GLint, offset: in [GLdouble; 3], scale: val GLdouble) => $crate::glut::solid_sierpinski_sponge;
+            glut_wire_sierpinski_sponge "glutWireSierpinskiSponge" (levels: val GLint, offset: in [GLdouble; 3], scale: val GLdouble) => $crate::glut::wire_sierpinski_sponge;
         }
     };
 }
@@ -196,6 +281,37 @@ macro_rules! gl_param_type {
     (out [$t:ty]) => {
         &mut [$t]
     };
+    (mem $t:ident) => {
+        &$crate::gl::ClientMemory
+    };
+    (mems $t:ident) => {
+        &[$crate::gl::ClientMemory]
+    };
+}
+
+/// The body of a provided GLU/GLUT method: the call's result when the C function
+/// returns one, else nothing (a refused GLUT shape's [`GlutError`](crate::glut::GlutError)
+/// is dropped, as C's `void` function has no way to say it).
+macro_rules! utility_body {
+    ($call:expr) => {{
+        let _ = $call;
+    }};
+    ($call:expr, $ret:ty) => {
+        $call
+    };
+}
+
+/// The GLU and GLUT calls as provided methods of [`Gl`].
+macro_rules! define_utility_defaults {
+    ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)? => $imp:path;)*) => {
+        $(
+            #[doc = concat!("`", $cname, "`, issued as the GL calls it makes (see [`", stringify!($imp), "`]).")]
+            #[allow(clippy::let_unit_value)]
+            fn $method(&mut self $(, $p: $crate::gl_param_type!($kind $t))*) $(-> $ret)? {
+                utility_body!($imp(self $(, $p)*) $(, $ret)?)
+            }
+        )*
+    };
 }
 
 macro_rules! define_gl_trait {
@@ -207,6 +323,18 @@ macro_rules! define_gl_trait {
         /// the Mesa replayer (crate `minigl-mesa`), so one program drives all three.
         /// A GL error sets the error flag read by `get_error`, exactly as GL does;
         /// an array shorter than the function reads is `GL_INVALID_VALUE`.
+        ///
+        /// The GLU and GLUT calls (`glu_sphere`, `glut_solid_teapot`, …) are provided
+        /// methods that issue the GL calls libGLU and freeglut issue; they keep their
+        /// state (quadrics, freeglut's caches) in [`Gl::utility_state`].
+        ///
+        /// Client memory (vertex arrays, `glDrawElements`' indices, `glCallLists`' names)
+        /// is passed as [`ClientMemory`](crate::gl::ClientMemory): an immutable block the
+        /// implementation keeps alive while its state points at it. GL reads the arrays
+        /// when it draws (GL 1.5 section 2.8), so a caller that holds C pointers copies the
+        /// bytes a draw reads into blocks and sets the pointers again before each draw; a
+        /// draw that would read past the end of a block (or from an enabled array without
+        /// one) draws nothing and sets `GL_INVALID_OPERATION`.
         #[allow(clippy::too_many_arguments)]
         pub trait Gl {
             $(
@@ -242,6 +370,12 @@ macro_rules! define_gl_trait {
                 $crate::api::pixels::read_pixels_len(&Default::default(), width, height)
                     .unwrap_or(usize::MAX)
             }
+
+            /// What GLU and GLUT keep between calls on this `Gl` (not GL state: GL
+            /// never sees it).
+            fn utility_state(&mut self) -> &mut $crate::utility::UtilityState;
+
+            $crate::for_each_utility_function!(define_utility_defaults);
         }
     };
 }

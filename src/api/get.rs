@@ -66,6 +66,7 @@ impl Context {
                 GL_PROJECTION_MATRIX => GetValue::Float(floats(st.projection())),
                 GL_CURRENT_COLOR => GetValue::Normalized(floats(&st.color)),
                 GL_CURRENT_NORMAL => GetValue::Normalized(floats(&st.normal)),
+                GL_CURRENT_TEXTURE_COORDS => GetValue::Float(floats(&st.tex_coord)),
                 GL_EDGE_FLAG => b(st.edge_flag),
                 GL_VIEWPORT => GetValue::Int(st.viewport.iter().map(|&v| i64::from(v)).collect()),
                 GL_SCISSOR_BOX => GetValue::Int(st.scissor.iter().map(|&v| i64::from(v)).collect()),
@@ -120,10 +121,10 @@ impl Context {
                 GL_MODELVIEW_STACK_DEPTH => i(st.modelview.len() as i64),
                 GL_PROJECTION_STACK_DEPTH => i(st.projection.len() as i64),
                 GL_ATTRIB_STACK_DEPTH => i(self.attrib_stack.len() as i64),
-                // The framebuffer: RGBA8 and a 24-bit depth buffer, single-buffered, no
+                // The framebuffer: RGBA8 and a 24-bit depth buffer (or none), single-buffered, no
                 // stencil, accumulation, auxiliary or multisample buffers.
                 GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => i(8),
-                GL_DEPTH_BITS => i(24),
+                GL_DEPTH_BITS => i(if self.has_depth { 24 } else { 0 }),
                 GL_STENCIL_BITS | GL_INDEX_BITS | GL_AUX_BUFFERS | GL_SAMPLE_BUFFERS
                 | GL_SAMPLES => i(0),
                 GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS
@@ -148,7 +149,12 @@ impl Context {
                 }
                 GL_POINT_SIZE_GRANULARITY | GL_LINE_WIDTH_GRANULARITY => f(SIZE_GRANULARITY),
                 _ => {
-                    if let Some(h) = HINT_TARGETS.iter().position(|&t| t == pname) {
+                    if let Some(v) = self
+                        .get_client(pname)
+                        .or_else(|| self.get_list_state(pname))
+                    {
+                        v
+                    } else if let Some(h) = HINT_TARGETS.iter().position(|&t| t == pname) {
                         e(st.hints[h])
                     } else if let Some(on) = self.is_enabled_query(pname) {
                         // Capabilities are queryable through glGet too (GL 1.5 section 6.1.1).

@@ -153,6 +153,10 @@ impl Context {
             |i: usize| st.offset_enabled[i].then_some((st.polygon_offset[0], st.polygon_offset[1]));
         let ops = self.resolve_ops();
         let stipple = &st.stipple;
+        // Mesa leaves stippling off for an all-ones pattern (st_atom_rasterizer.c),
+        // which draws the same pixels.
+        let line_stipple = (stipple.line_enabled && stipple.line_pattern != 0xFFFF)
+            .then_some((stipple.line_factor as u32, stipple.line_pattern));
         DrawState {
             vp_scale,
             vp_translate,
@@ -165,16 +169,23 @@ impl Context {
             offset: [offset(2), offset(1), offset(0)],
             shading,
             two_side: lit && st.lighting.two_side,
+            // The colour varies per vertex when lighting computes it or the vertices carry
+            // a colour attribute; otherwise Mesa's linker folds the uniform colour into
+            // the fragment shader, which then has no flat input.
+            flat_inputs: shading == Shading::Flat && (lit || self.color_in_batch),
+            // llvmpipe hands smooth points and lines and the line stipple to Mesa's draw
+            // module (`llvmpipe_create_rasterizer_state`).
+            pipeline_features: line_stipple.is_some() || st.line_smooth || st.point_smooth,
             separate_specular: lit && st.lighting.separate_specular && shading != Shading::Phong,
             // Mesa interpolates perspective-correctly whatever the hint (GL 1.5 section 5.6: hints
             // may be ignored); the `fast` profile takes GL_FASTEST's screen-linear interpolation.
             perspective: self.profile != crate::profile::Profile::Fast,
-            depth: if st.depth_test {
+            depth: if st.depth_test && self.has_depth {
                 DepthMode::Test(st.depth_func)
             } else {
                 DepthMode::Off
             },
-            depth_write: st.depth_mask,
+            depth_write: st.depth_mask && self.has_depth,
             ops,
             // GL_NONE as the draw buffer writes no colour (GL 1.5 section 4.2.1).
             color_mask: if st.draw_buffer == GL_NONE {
@@ -186,10 +197,7 @@ impl Context {
             // `GL_POINT_SIZE_RANGE`, `GL_LINE_WIDTH_RANGE`).
             point_size: st.point_size.clamp(MIN_SIZE, MAX_SIZE),
             line_width: st.line_width.clamp(MIN_SIZE, MAX_SIZE),
-            // Mesa leaves stippling off for an all-ones pattern (st_atom_rasterizer.c),
-            // which draws the same pixels.
-            line_stipple: (stipple.line_enabled && stipple.line_pattern != 0xFFFF)
-                .then_some((stipple.line_factor as u32, stipple.line_pattern)),
+            line_stipple,
             polygon_stipple: stipple.polygon_enabled.then_some(stipple.polygon),
             line_smooth: st.line_smooth,
             point_smooth: st.point_smooth,

@@ -227,6 +227,11 @@ pub struct State {
     pub color: [f32; 4],
     /// `GL_CURRENT_NORMAL`.
     pub normal: [f32; 3],
+    /// `GL_CURRENT_TEXTURE_COORDS` (GL 1.5 section 2.7): kept as state only, since
+    /// texturing is outside the modelled subset.
+    pub tex_coord: [f32; 4],
+    /// Current edge flag (`glEdgeFlag`, GL 1.5 section 2.6.2).
+    pub edge_flag: bool,
     /// Lights, materials, light model.
     pub lighting: LightingState,
     /// `GL_SHADE_MODEL`: `GL_FLAT`, `GL_SMOOTH` or `GL_PHONG_WIN`.
@@ -255,8 +260,6 @@ pub struct State {
     pub line_smooth: bool,
     /// Line and polygon stipple.
     pub stipple: StippleState,
-    /// `GL_EDGE_FLAG`: the current edge flag.
-    pub edge_flag: bool,
     /// `GL_SCISSOR_TEST` enabled.
     pub scissor_enabled: bool,
     /// `GL_SCISSOR_BOX`.
@@ -307,6 +310,8 @@ impl State {
             depth_range: [0.0, 1.0],
             color: [1.0; 4],
             normal: [0.0, 0.0, 1.0],
+            tex_coord: [0.0, 0.0, 0.0, 1.0],
+            edge_flag: true,
             lighting: LightingState {
                 enabled: false,
                 lights: std::array::from_fn(LightState::initial),
@@ -341,7 +346,6 @@ impl State {
                 polygon_enabled: false,
                 polygon: [u32::MAX; 32],
             },
-            edge_flag: true,
             scissor_enabled: false,
             scissor: [0, 0, width as i32, height as i32],
             depth_test: false,

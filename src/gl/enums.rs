@@ -38,9 +38,34 @@ minigl_enums! {
     GL_REFLECTION_VECTOR_MINIGL = 0x6C02,
 }
 
-/// Every known enumerant name: the GL 1.x names, their aliases, then minigl's own.
+/// `GL_HALF_FLOAT` (GL 3.0).
+pub const GL_HALF_FLOAT: GLenum = 0x140B;
+/// `GL_INT_2_10_10_10_REV` (GL 3.3).
+pub const GL_INT_2_10_10_10_REV: GLenum = 0x8D9F;
+
+/// Names of later GL versions whose values Mesa 22.3's GL 1.x vertex array calls accept
+/// (`glVertexPointer(…, GL_HALF_FLOAT, …)`), so streams may write them.
+pub const LATER_GL_ENUMS: &[EnumInfo] = &[
+    EnumInfo {
+        name: "GL_HALF_FLOAT",
+        value: GL_HALF_FLOAT,
+        origin: Some(Origin::Version("3.0")),
+        primary: "GL_HALF_FLOAT",
+        get_pname: false,
+    },
+    EnumInfo {
+        name: "GL_INT_2_10_10_10_REV",
+        value: GL_INT_2_10_10_10_REV,
+        origin: Some(Origin::Version("3.3")),
+        primary: "GL_INT_2_10_10_10_REV",
+        get_pname: false,
+    },
+];
+
+/// Every known enumerant name: the GL 1.x names, their aliases, the later names vertex
+/// arrays accept, then minigl's own.
 pub fn all_enums() -> impl Iterator<Item = &'static EnumInfo> + Clone {
-    GL1X_ENUMS.iter().chain(MINIGL_ENUMS)
+    GL1X_ENUMS.iter().chain(LATER_GL_ENUMS).chain(MINIGL_ENUMS)
 }
 
 /// Whether `e` is an alias (accepted when read, never written).

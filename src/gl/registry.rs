@@ -2553,13 +2553,13 @@ pub const GL1X_FUNCTIONS: &[FunctionInfo] = &[
     FunctionInfo { name: "glIsEnabled", origin: Origin::Version("1.0"), prototype: "GLboolean glIsEnabled(GLenum cap)", modelled: true },
     FunctionInfo { name: "glDepthRange", origin: Origin::Version("1.0"), prototype: "void glDepthRange(GLdouble n, GLdouble f)", modelled: true },
     FunctionInfo { name: "glViewport", origin: Origin::Version("1.0"), prototype: "void glViewport(GLint x, GLint y, GLsizei width, GLsizei height)", modelled: true },
-    FunctionInfo { name: "glNewList", origin: Origin::Version("1.0"), prototype: "void glNewList(GLuint list, GLenum mode)", modelled: false },
-    FunctionInfo { name: "glEndList", origin: Origin::Version("1.0"), prototype: "void glEndList(void)", modelled: false },
-    FunctionInfo { name: "glCallList", origin: Origin::Version("1.0"), prototype: "void glCallList(GLuint list)", modelled: false },
-    FunctionInfo { name: "glCallLists", origin: Origin::Version("1.0"), prototype: "void glCallLists(GLsizei n, GLenum type, const void *lists)", modelled: false },
-    FunctionInfo { name: "glDeleteLists", origin: Origin::Version("1.0"), prototype: "void glDeleteLists(GLuint list, GLsizei range)", modelled: false },
-    FunctionInfo { name: "glGenLists", origin: Origin::Version("1.0"), prototype: "GLuint glGenLists(GLsizei range)", modelled: false },
-    FunctionInfo { name: "glListBase", origin: Origin::Version("1.0"), prototype: "void glListBase(GLuint base)", modelled: false },
+    FunctionInfo { name: "glNewList", origin: Origin::Version("1.0"), prototype: "void glNewList(GLuint list, GLenum mode)", modelled: true },
+    FunctionInfo { name: "glEndList", origin: Origin::Version("1.0"), prototype: "void glEndList(void)", modelled: true },
+    FunctionInfo { name: "glCallList", origin: Origin::Version("1.0"), prototype: "void glCallList(GLuint list)", modelled: true },
+    FunctionInfo { name: "glCallLists", origin: Origin::Version("1.0"), prototype: "void glCallLists(GLsizei n, GLenum type, const void *lists)", modelled: true },
+    FunctionInfo { name: "glDeleteLists", origin: Origin::Version("1.0"), prototype: "void glDeleteLists(GLuint list, GLsizei range)", modelled: true },
+    FunctionInfo { name: "glGenLists", origin: Origin::Version("1.0"), prototype: "GLuint glGenLists(GLsizei range)", modelled: true },
+    FunctionInfo { name: "glListBase", origin: Origin::Version("1.0"), prototype: "void glListBase(GLuint base)", modelled: true },
     FunctionInfo { name: "glBegin", origin: Origin::Version("1.0"), prototype: "void glBegin(GLenum mode)", modelled: true },
     FunctionInfo { name: "glBitmap", origin: Origin::Version("1.0"), prototype: "void glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat xmove, GLfloat ymove, const GLubyte *bitmap)", modelled: false },
     FunctionInfo { name: "glColor3b", origin: Origin::Version("1.0"), prototype: "void glColor3b(GLbyte red, GLbyte green, GLbyte blue)", modelled: true },
@@ -2657,7 +2657,7 @@ pub const GL1X_FUNCTIONS: &[FunctionInfo] = &[
     FunctionInfo { name: "glTexCoord1sv", origin: Origin::Version("1.0"), prototype: "void glTexCoord1sv(const GLshort *v)", modelled: false },
     FunctionInfo { name: "glTexCoord2d", origin: Origin::Version("1.0"), prototype: "void glTexCoord2d(GLdouble s, GLdouble t)", modelled: false },
     FunctionInfo { name: "glTexCoord2dv", origin: Origin::Version("1.0"), prototype: "void glTexCoord2dv(const GLdouble *v)", modelled: false },
-    FunctionInfo { name: "glTexCoord2f", origin: Origin::Version("1.0"), prototype: "void glTexCoord2f(GLfloat s, GLfloat t)", modelled: false },
+    FunctionInfo { name: "glTexCoord2f", origin: Origin::Version("1.0"), prototype: "void glTexCoord2f(GLfloat s, GLfloat t)", modelled: true },
     FunctionInfo { name: "glTexCoord2fv", origin: Origin::Version("1.0"), prototype: "void glTexCoord2fv(const GLfloat *v)", modelled: false },
     FunctionInfo { name: "glTexCoord2i", origin: Origin::Version("1.0"), prototype: "void glTexCoord2i(GLint s, GLint t)", modelled: false },
     FunctionInfo { name: "glTexCoord2iv", origin: Origin::Version("1.0"), prototype: "void glTexCoord2iv(const GLint *v)", modelled: false },
@@ -2794,7 +2794,7 @@ pub const GL1X_FUNCTIONS: &[FunctionInfo] = &[
     FunctionInfo { name: "glGetTexGendv", origin: Origin::Version("1.0"), prototype: "void glGetTexGendv(GLenum coord, GLenum pname, GLdouble *params)", modelled: false },
     FunctionInfo { name: "glGetTexGenfv", origin: Origin::Version("1.0"), prototype: "void glGetTexGenfv(GLenum coord, GLenum pname, GLfloat *params)", modelled: false },
     FunctionInfo { name: "glGetTexGeniv", origin: Origin::Version("1.0"), prototype: "void glGetTexGeniv(GLenum coord, GLenum pname, GLint *params)", modelled: false },
-    FunctionInfo { name: "glIsList", origin: Origin::Version("1.0"), prototype: "GLboolean glIsList(GLuint list)", modelled: false },
+    FunctionInfo { name: "glIsList", origin: Origin::Version("1.0"), prototype: "GLboolean glIsList(GLuint list)", modelled: true },
     FunctionInfo { name: "glFrustum", origin: Origin::Version("1.0"), prototype: "void glFrustum(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top, GLdouble zNear, GLdouble zFar)", modelled: true },
     FunctionInfo { name: "glLoadIdentity", origin: Origin::Version("1.0"), prototype: "void glLoadIdentity(void)", modelled: true },
     FunctionInfo { name: "glLoadMatrixf", origin: Origin::Version("1.0"), prototype: "void glLoadMatrixf(const GLfloat *m)", modelled: true },
@@ -2811,8 +2811,8 @@ pub const GL1X_FUNCTIONS: &[FunctionInfo] = &[
     FunctionInfo { name: "glScalef", origin: Origin::Version("1.0"), prototype: "void glScalef(GLfloat x, GLfloat y, GLfloat z)", modelled: true },
     FunctionInfo { name: "glTranslated", origin: Origin::Version("1.0"), prototype: "void glTranslated(GLdouble x, GLdouble y, GLdouble z)", modelled: true },
     FunctionInfo { name: "glTranslatef", origin: Origin::Version("1.0"), prototype: "void glTranslatef(GLfloat x, GLfloat y, GLfloat z)", modelled: true },
-    FunctionInfo { name: "glDrawArrays", origin: Origin::Version("1.1"), prototype: "void glDrawArrays(GLenum mode, GLint first, GLsizei count)", modelled: false },
-    FunctionInfo { name: "glDrawElements", origin: Origin::Version("1.1"), prototype: "void glDrawElements(GLenum mode, GLsizei count, GLenum type, const void *indices)", modelled: false },
+    FunctionInfo { name: "glDrawArrays", origin: Origin::Version("1.1"), prototype: "void glDrawArrays(GLenum mode, GLint first, GLsizei count)", modelled: true },
+    FunctionInfo { name: "glDrawElements", origin: Origin::Version("1.1"), prototype: "void glDrawElements(GLenum mode, GLsizei count, GLenum type, const void *indices)", modelled: true },
     FunctionInfo { name: "glGetPointerv", origin: Origin::Version("1.1"), prototype: "void glGetPointerv(GLenum pname, void **params)", modelled: false },
     FunctionInfo { name: "glPolygonOffset", origin: Origin::Version("1.1"), prototype: "void glPolygonOffset(GLfloat factor, GLfloat units)", modelled: true },
     FunctionInfo { name: "glCopyTexImage1D", origin: Origin::Version("1.1"), prototype: "void glCopyTexImage1D(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y, GLsizei width, GLint border)", modelled: false },
@@ -2825,23 +2825,23 @@ pub const GL1X_FUNCTIONS: &[FunctionInfo] = &[
     FunctionInfo { name: "glDeleteTextures", origin: Origin::Version("1.1"), prototype: "void glDeleteTextures(GLsizei n, const GLuint *textures)", modelled: false },
     FunctionInfo { name: "glGenTextures", origin: Origin::Version("1.1"), prototype: "void glGenTextures(GLsizei n, GLuint *textures)", modelled: false },
     FunctionInfo { name: "glIsTexture", origin: Origin::Version("1.1"), prototype: "GLboolean glIsTexture(GLuint texture)", modelled: false },
-    FunctionInfo { name: "glArrayElement", origin: Origin::Version("1.1"), prototype: "void glArrayElement(GLint i)", modelled: false },
-    FunctionInfo { name: "glColorPointer", origin: Origin::Version("1.1"), prototype: "void glColorPointer(GLint size, GLenum type, GLsizei stride, const void *pointer)", modelled: false },
-    FunctionInfo { name: "glDisableClientState", origin: Origin::Version("1.1"), prototype: "void glDisableClientState(GLenum array)", modelled: false },
-    FunctionInfo { name: "glEdgeFlagPointer", origin: Origin::Version("1.1"), prototype: "void glEdgeFlagPointer(GLsizei stride, const void *pointer)", modelled: false },
-    FunctionInfo { name: "glEnableClientState", origin: Origin::Version("1.1"), prototype: "void glEnableClientState(GLenum array)", modelled: false },
+    FunctionInfo { name: "glArrayElement", origin: Origin::Version("1.1"), prototype: "void glArrayElement(GLint i)", modelled: true },
+    FunctionInfo { name: "glColorPointer", origin: Origin::Version("1.1"), prototype: "void glColorPointer(GLint size, GLenum type, GLsizei stride, const void *pointer)", modelled: true },
+    FunctionInfo { name: "glDisableClientState", origin: Origin::Version("1.1"), prototype: "void glDisableClientState(GLenum array)", modelled: true },
+    FunctionInfo { name: "glEdgeFlagPointer", origin: Origin::Version("1.1"), prototype: "void glEdgeFlagPointer(GLsizei stride, const void *pointer)", modelled: true },
+    FunctionInfo { name: "glEnableClientState", origin: Origin::Version("1.1"), prototype: "void glEnableClientState(GLenum array)", modelled: true },
     FunctionInfo { name: "glIndexPointer", origin: Origin::Version("1.1"), prototype: "void glIndexPointer(GLenum type, GLsizei stride, const void *pointer)", modelled: false },
-    FunctionInfo { name: "glInterleavedArrays", origin: Origin::Version("1.1"), prototype: "void glInterleavedArrays(GLenum format, GLsizei stride, const void *pointer)", modelled: false },
-    FunctionInfo { name: "glNormalPointer", origin: Origin::Version("1.1"), prototype: "void glNormalPointer(GLenum type, GLsizei stride, const void *pointer)", modelled: false },
-    FunctionInfo { name: "glTexCoordPointer", origin: Origin::Version("1.1"), prototype: "void glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const void *pointer)", modelled: false },
-    FunctionInfo { name: "glVertexPointer", origin: Origin::Version("1.1"), prototype: "void glVertexPointer(GLint size, GLenum type, GLsizei stride, const void *pointer)", modelled: false },
+    FunctionInfo { name: "glInterleavedArrays", origin: Origin::Version("1.1"), prototype: "void glInterleavedArrays(GLenum format, GLsizei stride, const void *pointer)", modelled: true },
+    FunctionInfo { name: "glNormalPointer", origin: Origin::Version("1.1"), prototype: "void glNormalPointer(GLenum type, GLsizei stride, const void *pointer)", modelled: true },
+    FunctionInfo { name: "glTexCoordPointer", origin: Origin::Version("1.1"), prototype: "void glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const void *pointer)", modelled: true },
+    FunctionInfo { name: "glVertexPointer", origin: Origin::Version("1.1"), prototype: "void glVertexPointer(GLint size, GLenum type, GLsizei stride, const void *pointer)", modelled: true },
     FunctionInfo { name: "glAreTexturesResident", origin: Origin::Version("1.1"), prototype: "GLboolean glAreTexturesResident(GLsizei n, const GLuint *textures, GLboolean *residences)", modelled: false },
     FunctionInfo { name: "glPrioritizeTextures", origin: Origin::Version("1.1"), prototype: "void glPrioritizeTextures(GLsizei n, const GLuint *textures, const GLfloat *priorities)", modelled: false },
     FunctionInfo { name: "glIndexub", origin: Origin::Version("1.1"), prototype: "void glIndexub(GLubyte c)", modelled: false },
     FunctionInfo { name: "glIndexubv", origin: Origin::Version("1.1"), prototype: "void glIndexubv(const GLubyte *c)", modelled: false },
-    FunctionInfo { name: "glPopClientAttrib", origin: Origin::Version("1.1"), prototype: "void glPopClientAttrib(void)", modelled: false },
-    FunctionInfo { name: "glPushClientAttrib", origin: Origin::Version("1.1"), prototype: "void glPushClientAttrib(GLbitfield mask)", modelled: false },
-    FunctionInfo { name: "glDrawRangeElements", origin: Origin::Version("1.2"), prototype: "void glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type, const void *indices)", modelled: false },
+    FunctionInfo { name: "glPopClientAttrib", origin: Origin::Version("1.1"), prototype: "void glPopClientAttrib(void)", modelled: true },
+    FunctionInfo { name: "glPushClientAttrib", origin: Origin::Version("1.1"), prototype: "void glPushClientAttrib(GLbitfield mask)", modelled: true },
+    FunctionInfo { name: "glDrawRangeElements", origin: Origin::Version("1.2"), prototype: "void glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type, const void *indices)", modelled: true },
     FunctionInfo { name: "glTexImage3D", origin: Origin::Version("1.2"), prototype: "void glTexImage3D(GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height, GLsizei depth, GLint border, GLenum format, GLenum type, const void *pixels)", modelled: false },
     FunctionInfo { name: "glTexSubImage3D", origin: Origin::Version("1.2"), prototype: "void glTexSubImage3D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLenum type, const void *pixels)", modelled: false },
     FunctionInfo { name: "glCopyTexSubImage3D", origin: Origin::Version("1.2"), prototype: "void glCopyTexSubImage3D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLint x, GLint y, GLsizei width, GLsizei height)", modelled: false },
@@ -2892,8 +2892,8 @@ pub const GL1X_FUNCTIONS: &[FunctionInfo] = &[
     FunctionInfo { name: "glMultTransposeMatrixf", origin: Origin::Version("1.3"), prototype: "void glMultTransposeMatrixf(const GLfloat *m)", modelled: false },
     FunctionInfo { name: "glMultTransposeMatrixd", origin: Origin::Version("1.3"), prototype: "void glMultTransposeMatrixd(const GLdouble *m)", modelled: false },
     FunctionInfo { name: "glBlendFuncSeparate", origin: Origin::Version("1.4"), prototype: "void glBlendFuncSeparate(GLenum sfactorRGB, GLenum dfactorRGB, GLenum sfactorAlpha, GLenum dfactorAlpha)", modelled: true },
-    FunctionInfo { name: "glMultiDrawArrays", origin: Origin::Version("1.4"), prototype: "void glMultiDrawArrays(GLenum mode, const GLint *first, const GLsizei *count, GLsizei drawcount)", modelled: false },
-    FunctionInfo { name: "glMultiDrawElements", origin: Origin::Version("1.4"), prototype: "void glMultiDrawElements(GLenum mode, const GLsizei *count, GLenum type, const void *const *indices, GLsizei drawcount)", modelled: false },
+    FunctionInfo { name: "glMultiDrawArrays", origin: Origin::Version("1.4"), prototype: "void glMultiDrawArrays(GLenum mode, const GLint *first, const GLsizei *count, GLsizei drawcount)", modelled: true },
+    FunctionInfo { name: "glMultiDrawElements", origin: Origin::Version("1.4"), prototype: "void glMultiDrawElements(GLenum mode, const GLsizei *count, GLenum type, const void *const *indices, GLsizei drawcount)", modelled: true },
     FunctionInfo { name: "glPointParameterf", origin: Origin::Version("1.4"), prototype: "void glPointParameterf(GLenum pname, GLfloat param)", modelled: false },
     FunctionInfo { name: "glPointParameterfv", origin: Origin::Version("1.4"), prototype: "void glPointParameterfv(GLenum pname, const GLfloat *params)", modelled: false },
     FunctionInfo { name: "glPointParameteri", origin: Origin::Version("1.4"), prototype: "void glPointParameteri(GLenum pname, GLint param)", modelled: false },
@@ -3048,13 +3048,13 @@ macro_rules! for_each_gl1x_function {
             glIsEnabled [modelled] (cap: $crate::gl::types::GLenum) -> $crate::gl::types::GLboolean;
             glDepthRange [modelled] (n: $crate::gl::types::GLdouble, f: $crate::gl::types::GLdouble) -> ();
             glViewport [modelled] (x: $crate::gl::types::GLint, y: $crate::gl::types::GLint, width: $crate::gl::types::GLsizei, height: $crate::gl::types::GLsizei) -> ();
-            glNewList [unmodelled] (list: $crate::gl::types::GLuint, mode: $crate::gl::types::GLenum) -> ();
-            glEndList [unmodelled] () -> ();
-            glCallList [unmodelled] (list: $crate::gl::types::GLuint) -> ();
-            glCallLists [unmodelled] (n: $crate::gl::types::GLsizei, type_: $crate::gl::types::GLenum, lists: *const ::core::ffi::c_void) -> ();
-            glDeleteLists [unmodelled] (list: $crate::gl::types::GLuint, range: $crate::gl::types::GLsizei) -> ();
-            glGenLists [unmodelled] (range: $crate::gl::types::GLsizei) -> $crate::gl::types::GLuint;
-            glListBase [unmodelled] (base: $crate::gl::types::GLuint) -> ();
+            glNewList [modelled] (list: $crate::gl::types::GLuint, mode: $crate::gl::types::GLenum) -> ();
+            glEndList [modelled] () -> ();
+            glCallList [modelled] (list: $crate::gl::types::GLuint) -> ();
+            glCallLists [modelled] (n: $crate::gl::types::GLsizei, type_: $crate::gl::types::GLenum, lists: *const ::core::ffi::c_void) -> ();
+            glDeleteLists [modelled] (list: $crate::gl::types::GLuint, range: $crate::gl::types::GLsizei) -> ();
+            glGenLists [modelled] (range: $crate::gl::types::GLsizei) -> $crate::gl::types::GLuint;
+            glListBase [modelled] (base: $crate::gl::types::GLuint) -> ();
             glBegin [modelled] (mode: $crate::gl::types::GLenum) -> ();
             glBitmap [unmodelled] (width: $crate::gl::types::GLsizei, height: $crate::gl::types::GLsizei, xorig: $crate::gl::types::GLfloat, yorig: $crate::gl::types::GLfloat, xmove: $crate::gl::types::GLfloat, ymove: $crate::gl::types::GLfloat, bitmap: *const $crate::gl::types::GLubyte) -> ();
             glColor3b [modelled] (red: $crate::gl::types::GLbyte, green: $crate::gl::types::GLbyte, blue: $crate::gl::types::GLbyte) -> ();
@@ -3152,7 +3152,7 @@ macro_rules! for_each_gl1x_function {
             glTexCoord1sv [unmodelled] (v: *const $crate::gl::types::GLshort) -> ();
             glTexCoord2d [unmodelled] (s: $crate::gl::types::GLdouble, t: $crate::gl::types::GLdouble) -> ();
             glTexCoord2dv [unmodelled] (v: *const $crate::gl::types::GLdouble) -> ();
-            glTexCoord2f [unmodelled] (s: $crate::gl::types::GLfloat, t: $crate::gl::types::GLfloat) -> ();
+            glTexCoord2f [modelled] (s: $crate::gl::types::GLfloat, t: $crate::gl::types::GLfloat) -> ();
             glTexCoord2fv [unmodelled] (v: *const $crate::gl::types::GLfloat) -> ();
             glTexCoord2i [unmodelled] (s: $crate::gl::types::GLint, t: $crate::gl::types::GLint) -> ();
             glTexCoord2iv [unmodelled] (v: *const $crate::gl::types::GLint) -> ();
@@ -3289,7 +3289,7 @@ macro_rules! for_each_gl1x_function {
             glGetTexGendv [unmodelled] (coord: $crate::gl::types::GLenum, pname: $crate::gl::types::GLenum, params: *mut $crate::gl::types::GLdouble) -> ();
             glGetTexGenfv [unmodelled] (coord: $crate::gl::types::GLenum, pname: $crate::gl::types::GLenum, params: *mut $crate::gl::types::GLfloat) -> ();
             glGetTexGeniv [unmodelled] (coord: $crate::gl::types::GLenum, pname: $crate::gl::types::GLenum, params: *mut $crate::gl::types::GLint) -> ();
-            glIsList [unmodelled] (list: $crate::gl::types::GLuint) -> $crate::gl::types::GLboolean;
+            glIsList [modelled] (list: $crate::gl::types::GLuint) -> $crate::gl::types::GLboolean;
             glFrustum [modelled] (left: $crate::gl::types::GLdouble, right: $crate::gl::types::GLdouble, bottom: $crate::gl::types::GLdouble, top: $crate::gl::types::GLdouble, zNear: $crate::gl::types::GLdouble, zFar: $crate::gl::types::GLdouble) -> ();
             glLoadIdentity [modelled] () -> ();
             glLoadMatrixf [modelled] (m: *const $crate::gl::types::GLfloat) -> ();
@@ -3306,8 +3306,8 @@ macro_rules! for_each_gl1x_function {
             glScalef [modelled] (x: $crate::gl::types::GLfloat, y: $crate::gl::types::GLfloat, z: $crate::gl::types::GLfloat) -> ();
             glTranslated [modelled] (x: $crate::gl::types::GLdouble, y: $crate::gl::types::GLdouble, z: $crate::gl::types::GLdouble) -> ();
             glTranslatef [modelled] (x: $crate::gl::types::GLfloat, y: $crate::gl::types::GLfloat, z: $crate::gl::types::GLfloat) -> ();
-            glDrawArrays [unmodelled] (mode: $crate::gl::types::GLenum, first: $crate::gl::types::GLint, count: $crate::gl::types::GLsizei) -> ();
-            glDrawElements [unmodelled] (mode: $crate::gl::types::GLenum, count: $crate::gl::types::GLsizei, type_: $crate::gl::types::GLenum, indices: *const ::core::ffi::c_void) -> ();
+            glDrawArrays [modelled] (mode: $crate::gl::types::GLenum, first: $crate::gl::types::GLint, count: $crate::gl::types::GLsizei) -> ();
+            glDrawElements [modelled] (mode: $crate::gl::types::GLenum, count: $crate::gl::types::GLsizei, type_: $crate::gl::types::GLenum, indices: *const ::core::ffi::c_void) -> ();
             glGetPointerv [unmodelled] (pname: $crate::gl::types::GLenum, params: *mut *mut ::core::ffi::c_void) -> ();
             glPolygonOffset [modelled] (factor: $crate::gl::types::GLfloat, units: $crate::gl::types::GLfloat) -> ();
             glCopyTexImage1D [unmodelled] (target: $crate::gl::types::GLenum, level: $crate::gl::types::GLint, internalformat: $crate::gl::types::GLenum, x: $crate::gl::types::GLint, y: $crate::gl::types::GLint, width: $crate::gl::types::GLsizei, border: $crate::gl::types::GLint) -> ();
@@ -3320,23 +3320,23 @@ macro_rules! for_each_gl1x_function {
             glDeleteTextures [unmodelled] (n: $crate::gl::types::GLsizei, textures: *const $crate::gl::types::GLuint) -> ();
             glGenTextures [unmodelled] (n: $crate::gl::types::GLsizei, textures: *mut $crate::gl::types::GLuint) -> ();
             glIsTexture [unmodelled] (texture: $crate::gl::types::GLuint) -> $crate::gl::types::GLboolean;
-            glArrayElement [unmodelled] (i: $crate::gl::types::GLint) -> ();
-            glColorPointer [unmodelled] (size: $crate::gl::types::GLint, type_: $crate::gl::types::GLenum, stride: $crate::gl::types::GLsizei, pointer: *const ::core::ffi::c_void) -> ();
-            glDisableClientState [unmodelled] (array: $crate::gl::types::GLenum) -> ();
-            glEdgeFlagPointer [unmodelled] (stride: $crate::gl::types::GLsizei, pointer: *const ::core::ffi::c_void) -> ();
-            glEnableClientState [unmodelled] (array: $crate::gl::types::GLenum) -> ();
+            glArrayElement [modelled] (i: $crate::gl::types::GLint) -> ();
+            glColorPointer [modelled] (size: $crate::gl::types::GLint, type_: $crate::gl::types::GLenum, stride: $crate::gl::types::GLsizei, pointer: *const ::core::ffi::c_void) -> ();
+            glDisableClientState [modelled] (array: $crate::gl::types::GLenum) -> ();
+            glEdgeFlagPointer [modelled] (stride: $crate::gl::types::GLsizei, pointer: *const ::core::ffi::c_void) -> ();
+            glEnableClientState [modelled] (array: $crate::gl::types::GLenum) -> ();
             glIndexPointer [unmodelled] (type_: $crate::gl::types::GLenum, stride: $crate::gl::types::GLsizei, pointer: *const ::core::ffi::c_void) -> ();
-            glInterleavedArrays [unmodelled] (format: $crate::gl::types::GLenum, stride: $crate::gl::types::GLsizei, pointer: *const ::core::ffi::c_void) -> ();
-            glNormalPointer [unmodelled] (type_: $crate::gl::types::GLenum, stride: $crate::gl::types::GLsizei, pointer: *const ::core::ffi::c_void) -> ();
-            glTexCoordPointer [unmodelled] (size: $crate::gl::types::GLint, type_: $crate::gl::types::GLenum, stride: $crate::gl::types::GLsizei, pointer: *const ::core::ffi::c_void) -> ();
-            glVertexPointer [unmodelled] (size: $crate::gl::types::GLint, type_: $crate::gl::types::GLenum, stride: $crate::gl::types::GLsizei, pointer: *const ::core::ffi::c_void) -> ();
+            glInterleavedArrays [modelled] (format: $crate::gl::types::GLenum, stride: $crate::gl::types::GLsizei, pointer: *const ::core::ffi::c_void) -> ();
+            glNormalPointer [modelled] (type_: $crate::gl::types::GLenum, stride: $crate::gl::types::GLsizei, pointer: *const ::core::ffi::c_void) -> ();
+            glTexCoordPointer [modelled] (size: $crate::gl::types::GLint, type_: $crate::gl::types::GLenum, stride: $crate::gl::types::GLsizei, pointer: *const ::core::ffi::c_void) -> ();
+            glVertexPointer [modelled] (size: $crate::gl::types::GLint, type_: $crate::gl::types::GLenum, stride: $crate::gl::types::GLsizei, pointer: *const ::core::ffi::c_void) -> ();
             glAreTexturesResident [unmodelled] (n: $crate::gl::types::GLsizei, textures: *const $crate::gl::types::GLuint, residences: *mut $crate::gl::types::GLboolean) -> $crate::gl::types::GLboolean;
             glPrioritizeTextures [unmodelled] (n: $crate::gl::types::GLsizei, textures: *const $crate::gl::types::GLuint, priorities: *const $crate::gl::types::GLfloat) -> ();
             glIndexub [unmodelled] (c: $crate::gl::types::GLubyte) -> ();
             glIndexubv [unmodelled] (c: *const $crate::gl::types::GLubyte) -> ();
-            glPopClientAttrib [unmodelled] () -> ();
-            glPushClientAttrib [unmodelled] (mask: $crate::gl::types::GLbitfield) -> ();
-            glDrawRangeElements [unmodelled] (mode: $crate::gl::types::GLenum, start: $crate::gl::types::GLuint, end: $crate::gl::types::GLuint, count: $crate::gl::types::GLsizei, type_: $crate::gl::types::GLenum, indices: *const ::core::ffi::c_void) -> ();
+            glPopClientAttrib [modelled] () -> ();
+            glPushClientAttrib [modelled] (mask: $crate::gl::types::GLbitfield) -> ();
+            glDrawRangeElements [modelled] (mode: $crate::gl::types::GLenum, start: $crate::gl::types::GLuint, end: $crate::gl::types::GLuint, count: $crate::gl::types::GLsizei, type_: $crate::gl::types::GLenum, indices: *const ::core::ffi::c_void) -> ();
             glTexImage3D [unmodelled] (target: $crate::gl::types::GLenum, level: $crate::gl::types::GLint, internalformat: $crate::gl::types::GLint, width: $crate::gl::types::GLsizei, height: $crate::gl::types::GLsizei, depth: $crate::gl::types::GLsizei, border: $crate::gl::types::GLint, format: $crate::gl::types::GLenum, type_: $crate::gl::types::GLenum, pixels: *const ::core::ffi::c_void) -> ();
             glTexSubImage3D [unmodelled] (target: $crate::gl::types::GLenum, level: $crate::gl::types::GLint, xoffset: $crate::gl::types::GLint, yoffset: $crate::gl::types::GLint, zoffset: $crate::gl::types::GLint, width: $crate::gl::types::GLsizei, height: $crate::gl::types::GLsizei, depth: $crate::gl::types::GLsizei, format: $crate::gl::types::GLenum, type_: $crate::gl::types::GLenum, pixels: *const ::core::ffi::c_void) -> ();
             glCopyTexSubImage3D [unmodelled] (target: $crate::gl::types::GLenum, level: $crate::gl::types::GLint, xoffset: $crate::gl::types::GLint, yoffset: $crate::gl::types::GLint, zoffset: $crate::gl::types::GLint, x: $crate::gl::types::GLint, y: $crate::gl::types::GLint, width: $crate::gl::types::GLsizei, height: $crate::gl::types::GLsizei) -> ();
@@ -3387,8 +3387,8 @@ macro_rules! for_each_gl1x_function {
             glMultTransposeMatrixf [unmodelled] (m: *const $crate::gl::types::GLfloat) -> ();
             glMultTransposeMatrixd [unmodelled] (m: *const $crate::gl::types::GLdouble) -> ();
             glBlendFuncSeparate [modelled] (sfactorRGB: $crate::gl::types::GLenum, dfactorRGB: $crate::gl::types::GLenum, sfactorAlpha: $crate::gl::types::GLenum, dfactorAlpha: $crate::gl::types::GLenum) -> ();
-            glMultiDrawArrays [unmodelled] (mode: $crate::gl::types::GLenum, first: *const $crate::gl::types::GLint, count: *const $crate::gl::types::GLsizei, drawcount: $crate::gl::types::GLsizei) -> ();
-            glMultiDrawElements [unmodelled] (mode: $crate::gl::types::GLenum, count: *const $crate::gl::types::GLsizei, type_: $crate::gl::types::GLenum, indices: *const *const ::core::ffi::c_void, drawcount: $crate::gl::types::GLsizei) -> ();
+            glMultiDrawArrays [modelled] (mode: $crate::gl::types::GLenum, first: *const $crate::gl::types::GLint, count: *const $crate::gl::types::GLsizei, drawcount: $crate::gl::types::GLsizei) -> ();
+            glMultiDrawElements [modelled] (mode: $crate::gl::types::GLenum, count: *const $crate::gl::types::GLsizei, type_: $crate::gl::types::GLenum, indices: *const *const ::core::ffi::c_void, drawcount: $crate::gl::types::GLsizei) -> ();
             glPointParameterf [unmodelled] (pname: $crate::gl::types::GLenum, param: $crate::gl::types::GLfloat) -> ();
             glPointParameterfv [unmodelled] (pname: $crate::gl::types::GLenum, params: *const $crate::gl::types::GLfloat) -> ();
             glPointParameteri [unmodelled] (pname: $crate::gl::types::GLenum, param: $crate::gl::types::GLint) -> ();

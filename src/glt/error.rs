@@ -22,6 +22,9 @@ pub enum ParseErrorKind {
     OutOfRange,
     /// Too few or too many arguments, or an array with the wrong number of values.
     WrongCount,
+    /// A quadric number that `gluNewQuadric` has not returned earlier in the stream,
+    /// or one already deleted.
+    UnknownName,
     /// A directive after the first call, or given twice.
     MisplacedDirective,
     /// A line starting with `@` that names no known directive.
@@ -138,6 +141,14 @@ pub enum ReplayError {
         /// The calls.
         calls: Vec<UnmodelledCall>,
     },
+    /// A call would have read past the end of its client memory (a vertex array
+    /// block, the indices or the list names).
+    ClientMemory {
+        /// The stream line of the call.
+        line: usize,
+        /// What minigl reported.
+        error: crate::api::MemoryError,
+    },
 }
 
 impl ReplayError {
@@ -146,6 +157,7 @@ impl ReplayError {
         match self {
             ReplayError::Context(_) => None,
             ReplayError::Unmodelled { calls, .. } => calls.first().map(|c| c.line),
+            ReplayError::ClientMemory { line, .. } => Some(*line),
         }
     }
 
@@ -166,6 +178,7 @@ impl fmt::Display for ReplayError {
         match self {
             ReplayError::Context(e) => write!(f, "cannot create the context: {e}"),
             ReplayError::Unmodelled { file, calls } => write_unmodelled(f, file, calls),
+            ReplayError::ClientMemory { line, error } => write!(f, "line {line}: {error}"),
         }
     }
 }
@@ -175,6 +188,7 @@ impl std::error::Error for ReplayError {
         match self {
             ReplayError::Context(e) => Some(e),
             ReplayError::Unmodelled { .. } => None,
+            ReplayError::ClientMemory { error, .. } => Some(error),
         }
     }
 }

@@ -45,7 +45,9 @@ fn string_form(name: &str, value: &str) -> bool {
             matches!(nums.as_deref(), Some([major, minor, ..]) if (*major, *minor) >= (1, 5))
                 && (2..=3).contains(&parts.len())
         }
-        "GL_EXTENSIONS" => s.split_whitespace().all(|e| e.starts_with("GL_") && e.len() > 3),
+        "GL_EXTENSIONS" => s
+            .split_whitespace()
+            .all(|e| e.starts_with("GL_") && e.len() > 3),
         _ => false,
     }
 }
@@ -91,9 +93,18 @@ mod tests {
         let ours = "3: glGetString GL_VERSION -> \"1.5 minigl 0.1.0\"";
         let mesa = "3: glGetString GL_VERSION -> \"4.5 (Compatibility Profile) Mesa 22.3.6\"";
         assert!(queries_agree(ours, mesa));
-        assert!(!queries_agree(ours, "3: glGetString GL_VERSION -> \"version one\""));
-        assert!(!queries_agree(ours, "3: glGetString GL_VERSION -> \"1.1 old\""));
-        assert!(!queries_agree(ours, "4: glGetString GL_VERSION -> \"4.5 Mesa\""));
+        assert!(!queries_agree(
+            ours,
+            "3: glGetString GL_VERSION -> \"version one\""
+        ));
+        assert!(!queries_agree(
+            ours,
+            "3: glGetString GL_VERSION -> \"1.1 old\""
+        ));
+        assert!(!queries_agree(
+            ours,
+            "4: glGetString GL_VERSION -> \"4.5 Mesa\""
+        ));
         assert!(!queries_agree(ours, "3: glGetString GL_VERSION -> NULL"));
         assert!(queries_agree(
             "1: glGetString GL_EXTENSIONS -> \"GL_EXT_a GL_B_c\"",

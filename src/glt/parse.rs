@@ -1,4 +1,4 @@
-//! `.glt` text to [`Stream`]: the syntax of `shared/spec/callstream.md`.
+//! `.glt` text to [`Stream`]: the syntax of `docs/glt.md`.
 //!
 //! Every argument is checked against the function's [`Param`] kinds, so a
 //! replayer can convert the [`Arg`]s to C types without further checks.
@@ -36,11 +36,13 @@ pub fn parse(text: &str, file: &str) -> Result<Stream, ParseError> {
     // Calls of functions outside the modelled subset: every one is reported, with the
     // modelled calls' own refusals (`glEnable(GL_TEXTURE_2D)`), once the rest parses.
     let mut unmodelled: Vec<UnmodelledCall> = Vec::new();
-    for (i, raw) in text.lines().enumerate() {
+    let mut names = super::utility::StreamNames::default();
+    let code = strip_comments(text, file)?;
+    for (i, line) in code.lines().enumerate() {
         let lp = LineParser {
             file,
             line: i + 1,
-            text: strip_comment(raw),
+            text: line,
         };
         let toks = lp.tokenize();
         let Some(first) = toks.first() else {
@@ -55,14 +57,31 @@ pub fn parse(text: &str, file: &str) -> Result<Stream, ParseError> {
                 continue;
             }
         }
-        match lp.call(&toks) {
-            Ok(call) => stream.calls.push(call),
-            Err(e) if e.kind == K::Unmodelled => unmodelled.push(UnmodelledCall {
-                line: e.line,
-                col: e.col,
-                what: first.tok.text().to_string(),
-            }),
-            Err(e) => return Err(e),
+        // Calls ended by `;` may share a line; the last one's `;` is optional.
+        let mut rest = &toks[..];
+        while !rest.is_empty() {
+            let end = rest
+                .iter()
+                .position(|t| t.tok == Tok::Semi)
+                .map_or(rest.len(), |i| i + 1);
+            let call_toks = &rest[..end];
+            rest = &rest[end..];
+            let call = match lp.call(call_toks) {
+                Ok(call) => call,
+                Err(e) if e.kind == K::Unmodelled => {
+                    unmodelled.push(UnmodelledCall {
+                        line: e.line,
+                        col: e.col,
+                        what: call_toks[0].tok.text().to_string(),
+                    });
+                    continue;
+                }
+                Err(e) => return Err(e),
+            };
+            if let Err((arg, kind, message)) = names.check(&call) {
+                return Err(lp.err(kind, lp.arg_col(call_toks, arg), message));
+            }
+            stream.calls.push(call);
         }
     }
     if !unmodelled.is_empty() {
@@ -79,6 +98,69 @@ pub fn parse(text: &str, file: &str) -> Result<Stream, ParseError> {
         });
     }
     Ok(stream)
+}
+
+/// The text with every comment (`#` or `//` to the end of the line, `/* */` across
+/// lines) blanked to spaces, so that lines and columns stay where they were.
+fn strip_comments(text: &str, file: &str) -> Result<String, ParseError> {
+    let mut out = String::with_capacity(text.len());
+    let mut chars = text.chars().peekable();
+    let (mut line, mut col) = (1, 0);
+    let mut open: Option<(usize, usize)> = None;
+    let mut to_eol = false;
+    while let Some(c) = chars.next() {
+        col += 1;
+        if c == '\n' {
+            out.push('\n');
+            line += 1;
+            col = 0;
+            to_eol = false;
+            continue;
+        }
+        if to_eol {
+            out.push(' ');
+            continue;
+        }
+        if open.is_some() {
+            if c == '*' && chars.peek() == Some(&'/') {
+                chars.next();
+                col += 1;
+                out.push_str("  ");
+                open = None;
+            } else {
+                out.push(if c == '\r' { '\r' } else { ' ' });
+            }
+            continue;
+        }
+        match (c, chars.peek()) {
+            ('#', _) => {
+                to_eol = true;
+                out.push(' ');
+            }
+            ('/', Some('/')) => {
+                to_eol = true;
+                out.push(' ');
+            }
+            ('/', Some('*')) => {
+                chars.next();
+                open = Some((line, col));
+                col += 1;
+                out.push_str("  ");
+            }
+            _ => out.push(c),
+        }
+    }
+    if let Some((line, col)) = open {
+        return Err(ParseError {
+            file: file.to_string(),
+            line,
+            col,
+            kind: K::Syntax,
+            message: "unterminated comment: `/*` has no `*/`".to_string(),
+            unmodelled: Vec::new(),
+        });
+    }
+    Ok(out)
 }
 
 /// Reads and parses a `.glt` file; errors name the file by `path`.
@@ -157,17 +239,6 @@ pub(crate) fn array_len(func: &Signature, args: &[Arg], index: usize) -> Option<
     }
 }
 
-/// Cuts a line at the first `#` or `//`.
-fn strip_comment(line: &str) -> &str {
-    let hash = line.find('#');
-    let slashes = line.find("//");
-    let cut = match (hash, slashes) {
-        (Some(a), Some(b)) => Some(a.min(b)),
-        (a, b) => a.or(b),
-    };
-    cut.map_or(line, |c| &line[..c])
-}
-
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Tok<'a> {
     Word(&'a str),
@@ -208,17 +279,24 @@ struct Expr<'a> {
     pipe: Option<usize>,
 }
 
-/// A written argument: a value, or values in braces.
+/// A written argument: a value, values in braces, or blocks of values in braces.
 enum Group<'a> {
     Scalar(Expr<'a>),
-    Braced { col: usize, items: Vec<Expr<'a>> },
+    Braced {
+        col: usize,
+        items: Vec<Expr<'a>>,
+    },
+    Nested {
+        col: usize,
+        blocks: Vec<(usize, Vec<Expr<'a>>)>,
+    },
 }
 
 impl Group<'_> {
     fn col(&self) -> usize {
         match self {
             Group::Scalar(e) => e.col,
-            Group::Braced { col, .. } => *col,
+            Group::Braced { col, .. } | Group::Nested { col, .. } => *col,
         }
     }
 }
@@ -256,6 +334,7 @@ impl Ty {
             Param::UShort => Ty::UShort,
             Param::UInt => Ty::UInt,
             Param::Array(e, _) | Param::Out(e, _) => Ty::of_elem(e),
+            Param::Memory(_) | Param::Memories(_) => Ty::UByte,
         }
     }
     fn of_elem(e: Elem) -> Ty {
@@ -742,12 +821,23 @@ impl<'a> LineParser<'a> {
         Ok((rest, self.end_col()))
     }
 
+    /// The column of written argument `index` of a call that parsed.
+    fn arg_col(&self, toks: &[Token<'a>], index: usize) -> usize {
+        let groups = self
+            .delimit(&toks[1..])
+            .and_then(|(args, _)| self.groups(args));
+        match groups {
+            Ok(g) => g.get(index).map_or(toks[0].col, Group::col),
+            Err(_) => toks[0].col,
+        }
+    }
+
     fn unexpected_after(&self, t: &Token<'a>) -> ParseError {
         self.err(
             K::Syntax,
             t.col,
             format!(
-                "unexpected `{}` after the end of the call; one call per line",
+                "unexpected `{}` after the end of the call; calls that share a line each end with `;`",
                 t.tok.text()
             ),
         )
@@ -759,39 +849,44 @@ impl<'a> LineParser<'a> {
         while i < toks.len() {
             let t = toks[i];
             match t.tok {
-                Tok::LBrace => {
-                    let mut items = Vec::new();
+                Tok::LBrace if toks.get(i + 1).is_some_and(|u| u.tok == Tok::LBrace) => {
+                    let mut blocks = Vec::new();
                     i += 1;
                     loop {
-                        let Some(u) = toks.get(i) else {
-                            let col = toks
-                                .last()
-                                .map_or(t.col, |l| l.col + l.tok.text().chars().count());
-                            return Err(self.err(
-                                K::Syntax,
-                                col,
-                                format!("expected `}}` to close the `{{` at column {}", t.col),
-                            ));
-                        };
-                        match u.tok {
-                            Tok::RBrace => {
+                        match toks.get(i) {
+                            Some(u) if u.tok == Tok::LBrace => {
+                                let (items, next) = self.braced(toks, i)?;
+                                blocks.push((u.col, items));
+                                i = next;
+                            }
+                            Some(u) if u.tok == Tok::RBrace => {
                                 i += 1;
                                 break;
                             }
-                            Tok::LBrace => {
+                            Some(u) => {
                                 return Err(self.err(
                                     K::Syntax,
                                     u.col,
-                                    "unexpected `{`: arrays do not nest",
+                                    format!(
+                                    "unexpected `{}`: a list of blocks holds only blocks in braces",
+                                    u.tok.text()
+                                ),
                                 ))
                             }
-                            _ => {
-                                let (e, next) = self.expr(toks, i)?;
-                                items.push(e);
-                                i = next;
+                            None => {
+                                return Err(self.err(
+                                    K::Syntax,
+                                    self.end_col(),
+                                    format!("expected `}}` to close the `{{` at column {}", t.col),
+                                ))
                             }
                         }
                     }
+                    groups.push(Group::Nested { col: t.col, blocks });
+                }
+                Tok::LBrace => {
+                    let (items, next) = self.braced(toks, i)?;
+                    i = next;
                     groups.push(Group::Braced { col: t.col, items });
                 }
                 Tok::RBrace => return Err(self.err(K::Syntax, t.col, "unmatched `}`")),
@@ -803,6 +898,45 @@ impl<'a> LineParser<'a> {
             }
         }
         Ok(groups)
+    }
+
+    /// The values of the braces that open at `toks[i]`; returns them and the index after
+    /// the closing brace.
+    fn braced(
+        &self,
+        toks: &[Token<'a>],
+        mut i: usize,
+    ) -> Result<(Vec<Expr<'a>>, usize), ParseError> {
+        let t = toks[i];
+        let mut items = Vec::new();
+        i += 1;
+        loop {
+            let Some(u) = toks.get(i) else {
+                let col = toks
+                    .last()
+                    .map_or(t.col, |l| l.col + l.tok.text().chars().count());
+                return Err(self.err(
+                    K::Syntax,
+                    col,
+                    format!("expected `}}` to close the `{{` at column {}", t.col),
+                ));
+            };
+            match u.tok {
+                Tok::RBrace => {
+                    i += 1;
+                    break;
+                }
+                Tok::LBrace => {
+                    return Err(self.err(K::Syntax, u.col, "unexpected `{`: arrays do not nest"))
+                }
+                _ => {
+                    let (e, next) = self.expr(toks, i)?;
+                    items.push(e);
+                    i = next;
+                }
+            }
+        }
+        Ok((items, i))
     }
 
     /// A value at `toks[i]`: a word, or words joined by `|`.
@@ -857,6 +991,8 @@ impl<'a> LineParser<'a> {
                 .filter_map(|p| match p {
                     Param::Out(..) => None,
                     Param::Array(e, _) => Some(format!("{{{}…}}", Ty::of_elem(*e).c_name())),
+                    Param::Memory(_) => Some("{values…}".to_string()),
+                    Param::Memories(_) => Some("{{values…} …}".to_string()),
                     p => Some(Ty::of_param(*p).c_name().to_string()),
                 })
                 .collect();
@@ -878,14 +1014,97 @@ impl<'a> LineParser<'a> {
         };
         let mut args: Vec<Arg> = Vec::with_capacity(sig.params.len());
         let mut g = 0;
+        // Arrays whose length is a later argument: (parameter, column, values).
+        let mut by_arg: Vec<(usize, usize, usize)> = Vec::new();
         for (pi, p) in sig.params.iter().enumerate() {
             match *p {
                 Param::Out(..) => args.push(Arg::Out(0)),
+                Param::Memory(_) | Param::Memories(_) => {
+                    let many = matches!(p, Param::Memories(_));
+                    let blocks: Vec<&[Expr<'a>]> = match groups.get(g) {
+                        Some(Group::Braced { items, .. }) if !many => vec![&items[..]],
+                        Some(Group::Braced { items, .. }) if items.is_empty() => vec![],
+                        Some(Group::Nested { blocks, .. }) if many => {
+                            blocks.iter().map(|(_, b)| &b[..]).collect()
+                        }
+                        Some(other) => {
+                            let what = if many {
+                                "blocks of values, each in braces, all in braces: {{0 1 2} {2 3 0}}"
+                            } else {
+                                "its values in braces: {0 0 1  1 0 0}"
+                            };
+                            return Err(self.err(
+                                K::Syntax,
+                                other.col(),
+                                format!(
+                                    "argument {} of {} is client memory, written as {what}",
+                                    g + 1,
+                                    sig.name
+                                ),
+                            ));
+                        }
+                        None => return Err(self.err(K::WrongCount, close_col, count_msg(g))),
+                    };
+                    g += 1;
+                    let record = super::memory::record(sig, &args, pi);
+                    let mut mems = Vec::with_capacity(blocks.len());
+                    for b in blocks {
+                        let mut bytes = Vec::new();
+                        for (k, e) in b.iter().enumerate() {
+                            let elem = record[k % record.len()];
+                            let v = match self.value(e, Ty::of_elem(elem), sig, pi)? {
+                                Num::Int(v) => v as f64,
+                                Num::Float { value, .. } => value,
+                            };
+                            super::memory::encode(elem, v, &mut bytes);
+                        }
+                        mems.push(crate::gl::ClientMemory::from_bytes(&bytes));
+                    }
+                    args.push(if many {
+                        Arg::Memories(mems)
+                    } else {
+                        Arg::Memory(mems.pop().unwrap_or_default())
+                    });
+                }
+                Param::Array(elem, Count::ByArg(_)) => {
+                    let (items, col) = match groups.get(g) {
+                        Some(Group::Braced { col, items }) => (items, *col),
+                        Some(other) => {
+                            return Err(self.err(
+                                K::Syntax,
+                                other.col(),
+                                format!(
+                                    "argument {} of {} is an array written in braces: {{1 2 3}}",
+                                    g + 1,
+                                    sig.name
+                                ),
+                            ))
+                        }
+                        None => return Err(self.err(K::WrongCount, close_col, count_msg(g))),
+                    };
+                    g += 1;
+                    let mut vals = Vec::with_capacity(items.len());
+                    for e in items {
+                        vals.push(match self.value(e, Ty::of_elem(elem), sig, pi)? {
+                            Num::Int(v) => v as f64,
+                            Num::Float { value, .. } => value,
+                        });
+                    }
+                    by_arg.push((pi, col, vals.len()));
+                    args.push(Arg::Array(vals));
+                }
                 Param::Array(elem, _) => {
                     let (items, col): (Vec<&Expr<'a>>, usize) = match groups.get(g) {
                         Some(Group::Braced { col, items }) => {
                             g += 1;
                             (items.iter().collect(), *col)
+                        }
+                        Some(Group::Nested { col, .. }) => {
+                            return Err(self.err(
+                                K::Syntax,
+                                *col,
+                                "unexpected `{`: arrays do not nest",
+                            ))
                         }
                         Some(Group::Scalar(e)) => {
                             let col = e.col;
@@ -893,7 +1112,7 @@ impl<'a> LineParser<'a> {
                             while let Some(gr) = groups.get(g) {
                                 match gr {
                                     Group::Scalar(e) => items.push(e),
-                                    Group::Braced { col, .. } => return Err(self.err(
+                                    Group::Braced { col, .. } | Group::Nested { col, .. } => return Err(self.err(
                                         K::Syntax,
                                         *col,
                                         "unexpected `{`: the array's values are already under way",
@@ -954,7 +1173,7 @@ impl<'a> LineParser<'a> {
                     let ty = Ty::of_param(p);
                     let e = match groups.get(g) {
                         Some(Group::Scalar(e)) => e,
-                        Some(Group::Braced { col, .. }) => {
+                        Some(Group::Braced { col, .. } | Group::Nested { col, .. }) => {
                             return Err(self.err(
                                 K::Syntax,
                                 *col,
@@ -979,6 +1198,29 @@ impl<'a> LineParser<'a> {
         }
         if let Some(extra) = groups.get(g) {
             return Err(self.err(K::WrongCount, extra.col(), count_msg(groups.len())));
+        }
+        for (pi, col, n) in by_arg {
+            let Some(Param::Array(_, Count::ByArg(ci))) = sig.params.get(pi) else {
+                continue;
+            };
+            let want = match args.get(*ci) {
+                Some(Arg::Int(v)) => *v,
+                _ => continue,
+            };
+            // A negative count is GL's GL_INVALID_VALUE, not a stream error.
+            if want >= 0 && want as usize != n {
+                return Err(self.err(
+                    K::WrongCount,
+                    col,
+                    format!(
+                        "{} reads {want} value{} from argument {} (its count, argument {}), found {n}",
+                        sig.name,
+                        if want == 1 { "" } else { "s" },
+                        pi + 1,
+                        ci + 1
+                    ),
+                ));
+            }
         }
         for pi in 0..sig.params.len() {
             if matches!(sig.params[pi], Param::Out(..)) {
@@ -1032,7 +1274,22 @@ impl<'a> LineParser<'a> {
         let first = w.chars().next().unwrap_or(' ');
         let is_word = (first.is_alphabetic() || first == '_') && !matches!(w, "nan" | "inf");
         let n = if is_word {
-            if w.starts_with("GL_") {
+            if w.starts_with("GLU_") {
+                match crate::glu::glu_enum_value(w) {
+                    Some(v) => Num::Int(i128::from(v)),
+                    None => {
+                        let near = suggest(w, crate::glu::GLU_ENUM_NAMES.iter().map(|(n, _)| *n));
+                        return Err(self.err(
+                            K::UnknownEnum,
+                            col,
+                            format!(
+                                "unknown enum `{w}`; expected a GLU_ name or a number{}",
+                                hint(near)
+                            ),
+                        ));
+                    }
+                }
+            } else if w.starts_with("GL_") {
                 match gl::enum_value(w) {
                     Some(v) => Num::Int(i128::from(v)),
                     None => {

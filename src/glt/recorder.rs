@@ -8,6 +8,13 @@ use crate::Gl;
 
 /// Wraps a [`Gl`], forwarding each call to it and recording it.
 ///
+/// A GLU or GLUT call made through the recorder's own methods
+/// (`rec.glu_sphere(…)`, `rec.glut_solid_teapot(…)`) is recorded as that one call,
+/// as the program wrote it; the wrapped `Gl` issues the GL calls it stands for, and
+/// so does every replay of the stream. The free functions of [`crate::glu`] and
+/// [`crate::glut`] called on a recorder (`glu::sphere(&mut rec, …)`) record the GL
+/// calls themselves instead.
+///
 /// ```
 /// use minigl::glt::{Recorder, write};
 /// # use minigl::Gl;
@@ -31,6 +38,8 @@ use crate::Gl;
 pub struct Recorder<G: Gl> {
     inner: G,
     calls: Vec<Call>,
+    /// Calls handed out by [`Recorder::take_calls`].
+    taken: usize,
 }
 
 impl<G: Gl> Recorder<G> {
@@ -39,6 +48,7 @@ impl<G: Gl> Recorder<G> {
         Recorder {
             inner,
             calls: Vec::new(),
+            taken: 0,
         }
     }
 
@@ -66,6 +76,13 @@ impl<G: Gl> Recorder<G> {
         &mut self.inner
     }
 
+    /// Takes the calls recorded so far, leaving none (for writing a long recording as it
+    /// goes); later calls keep their line numbers counted from the start.
+    pub fn take_calls(&mut self) -> Vec<Call> {
+        self.taken += self.calls.len();
+        std::mem::take(&mut self.calls)
+    }
+
     /// Ends recording and gives back the wrapped `Gl`.
     pub fn into_inner(self) -> G {
         self.inner
@@ -83,40 +100,47 @@ impl<G: Gl> Recorder<G> {
         )
     }
 
-    fn record(&mut self, name: &str, mut args: Vec<Arg>) {
-        let Some(func) = signature(name) else {
-            return;
-        };
-        for i in 0..func.params.len() {
-            match func.params[i] {
-                Param::Array(..) => {
-                    if let Some(n) = array_len(func, &args, i) {
-                        if let Some(Arg::Array(v)) = args.get_mut(i) {
-                            v.truncate(n);
-                        }
-                    }
-                }
-                Param::Out(..) => {
-                    let n = out_len(func, &args, i);
-                    if let Some(a) = args.get_mut(i) {
-                        *a = Arg::Out(n);
-                    }
-                }
-                _ => {}
-            }
+    fn record(&mut self, name: &str, args: Vec<Arg>) {
+        if let Some(mut call) = make_call(name, args) {
+            call.line = self.taken + self.calls.len() + 2;
+            self.calls.push(call);
         }
-        let line = self.calls.len() + 2;
-        self.calls.push(Call {
-            func,
-            args,
-            line,
-            col: 1,
-        });
     }
 }
 
+/// The [`Call`] of function `name` with the arguments a program passed: a pname-sized
+/// input array cut to the values GL reads, an output array as the length a stream gives
+/// it. `None` for a name that is not modelled. The call's line is 0.
+pub fn make_call(name: &str, mut args: Vec<Arg>) -> Option<Call> {
+    let func = signature(name)?;
+    for i in 0..func.params.len() {
+        match func.params[i] {
+            Param::Array(..) => {
+                if let Some(n) = array_len(func, &args, i) {
+                    if let Some(Arg::Array(v)) = args.get_mut(i) {
+                        v.truncate(n);
+                    }
+                }
+            }
+            Param::Out(..) => {
+                let n = out_len(func, &args, i);
+                if let Some(a) = args.get_mut(i) {
+                    *a = Arg::Out(n);
+                }
+            }
+            _ => {}
+        }
+    }
+    Some(Call {
+        func,
+        args,
+        line: 0,
+        col: 1,
+    })
+}
+
 /// A C value as a recorded [`Arg`].
-trait Record {
+pub(crate) trait Record {
     fn arg(self) -> Arg;
     fn num(self) -> f64;
 }
@@ -149,15 +173,49 @@ macro_rules! record_float {
 }
 record_float!(f32, f64);
 
+/// A method parameter as a recorded [`Arg`], by its kind in
+/// [`for_each_gl_function!`](crate::for_each_gl_function).
 macro_rules! record_arg {
     (val $t:tt, $v:ident) => {
-        Record::arg($v)
+        $crate::glt::recorder::Record::arg($v)
     };
     (in $t:tt, $v:ident) => {
-        Arg::Array($v.iter().map(|x| Record::num(*x)).collect())
+        $crate::glt::Arg::Array(
+            $v.iter()
+                .map(|x| $crate::glt::recorder::Record::num(*x))
+                .collect(),
+        )
     };
     (out $t:tt, $v:ident) => {
-        Arg::Out($v.len())
+        $crate::glt::Arg::Out($v.len())
+    };
+    (mem $t:tt, $v:ident) => {
+        $crate::glt::Arg::Memory($v.clone())
+    };
+    (mems $t:tt, $v:ident) => {
+        $crate::glt::Arg::Memories($v.to_vec())
+    };
+}
+pub(crate) use record_arg;
+
+/// One recording method per function of a list (GL or GLU/GLUT).
+macro_rules! record_methods {
+    ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)?;)*) => {
+        $(
+            fn $method(&mut self $(, $p: $crate::gl_param_type!($kind $t))*) $(-> $ret)? {
+                let args = vec![$(record_arg!($kind $t, $p)),*];
+                self.record($cname, args);
+                self.inner.$method($($p),*)
+            }
+        )*
+    };
+}
+
+/// GLU and GLUT calls are recorded as themselves: the wrapped `Gl` issues their GL
+/// calls (unrecorded), and replaying the stream issues them again.
+macro_rules! record_utility_methods {
+    ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)? => $imp:path;)*) => {
+        record_methods! { $($method $cname ($($p : $kind $t),*) $(-> $ret)?;)* }
     };
 }
 
@@ -174,13 +232,13 @@ macro_rules! define_recorder {
             fn read_pixels_len(&mut self, width: GLsizei, height: GLsizei) -> usize {
                 self.inner.read_pixels_len(width, height)
             }
-            $(
-                fn $method(&mut self $(, $p: $crate::gl_param_type!($kind $t))*) $(-> $ret)? {
-                    let args = vec![$(record_arg!($kind $t, $p)),*];
-                    self.record($cname, args);
-                    self.inner.$method($($p),*)
-                }
-            )*
+            record_methods! { $($method $cname ($($p : $kind $t),*) $(-> $ret)?;)* }
+
+            fn utility_state(&mut self) -> &mut $crate::utility::UtilityState {
+                self.inner.utility_state()
+            }
+
+            crate::for_each_utility_function!(record_utility_methods);
         }
     };
 }

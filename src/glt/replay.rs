@@ -108,8 +108,31 @@ impl RetValue for u32 {
     fn query(self, ret: Ret) -> Option<QueryValue> {
         Some(match ret {
             Ret::Bool => QueryValue::Bools(vec![self != 0]),
+            Ret::UInt => QueryValue::Ints(vec![i64::from(self)]),
             _ => QueryValue::Error(self),
         })
+    }
+}
+
+/// GLU's `GLint` results (`gluProject`): `GL_TRUE` or `GL_FALSE`.
+impl RetValue for i32 {
+    fn query(self, _: Ret) -> Option<QueryValue> {
+        Some(QueryValue::Bools(vec![self != 0]))
+    }
+}
+
+/// A C string result, `None` for `NULL`.
+impl RetValue for Option<&'static str> {
+    fn query(self, _: Ret) -> Option<QueryValue> {
+        Some(QueryValue::Text(self.map(str::to_string)))
+    }
+}
+
+/// The query value of a call that returned `ret` (if anything) and wrote `out`.
+fn with_out(ret: Option<QueryValue>, out: QueryValue) -> QueryValue {
+    match ret {
+        Some(r) => QueryValue::Returned(Box::new(r), Box::new(out)),
+        None => out,
     }
 }
 
@@ -141,6 +164,18 @@ macro_rules! bind_arg {
     (out [$t:ty], $a:expr) => {
         out_vec::<$t>($a)
     };
+    (mem $t:tt, $a:expr) => {
+        match $a {
+            Some(Arg::Memory(m)) => m.clone(),
+            _ => $crate::gl::ClientMemory::default(),
+        }
+    };
+    (mems $t:tt, $a:expr) => {
+        match $a {
+            Some(Arg::Memories(m)) => m.clone(),
+            _ => Vec::new(),
+        }
+    };
 }
 
 /// Passes a bound local to the trait method.
@@ -160,51 +195,84 @@ macro_rules! pass_arg {
     (out [$t:ty], $v:ident) => {
         &mut $v[..]
     };
+    (mem $t:tt, $v:ident) => {
+        &$v
+    };
+    (mems $t:tt, $v:ident) => {
+        &$v[..]
+    };
 }
 
 /// Reads back an output local after the call.
 macro_rules! collect_out {
     (out $t:tt, $v:ident, $q:ident, $e:expr) => {
-        $q = Some(out_value(&$v[..], $e));
+        $q = Some(with_out($q.take(), out_value(&$v[..], $e)));
     };
     ($kind:ident $t:tt, $v:ident, $q:ident, $e:expr) => {};
 }
 
-macro_rules! define_replay_call {
+/// A `match` over the calls of one function list: `Some(query)` when `$call`
+/// is one of them (after calling it on `$gl`), `None` otherwise.
+macro_rules! replay_match {
+    ($call:ident, $gl:ident; $($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*);)*) => {{
+        let mut args = $call.args.iter();
+        match $call.func.name {
+            $($cname => {
+                $(let mut $p = bind_arg!($kind $t, args.next());)*
+                let ret = $gl.$method($(pass_arg!($kind $t, $p)),*);
+                let mut query = RetValue::query(ret, $call.func.ret);
+                $(collect_out!($kind $t, $p, query, out_elem($call));)*
+                Some(query)
+            })*
+            _ => None,
+        }
+    }};
+}
+
+macro_rules! define_replay_gl {
     ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)?;)*) => {
-        /// Replays one call on `gl`; returns its query line (see
-        /// [`format_query`]) when the call is a query.
-        ///
-        /// Arguments convert to the C types as a C compiler would (`as f32` for a
-        /// `GLfloat`, `as i16` for a `GLshort`, …); a [`Call`] built by hand with
-        /// missing arguments gets zeros, never a panic.
+        /// Replays `call` if it is a GL call.
         #[allow(unused_mut, unused_variables, unused_assignments, clippy::let_unit_value)]
-        pub fn replay_call<G: Gl + ?Sized>(call: &Call, gl: &mut G) -> Option<String> {
-            let sized;
-            let call = match read_pixels_sized(call, gl) {
-                Some(c) => {
-                    sized = c;
-                    &sized
-                }
-                None => call,
-            };
-            let mut args = call.args.iter();
-            let value: Option<QueryValue> = match call.func.name {
-                $($cname => {
-                    $(let mut $p = bind_arg!($kind $t, args.next());)*
-                    let ret = gl.$method($(pass_arg!($kind $t, $p)),*);
-                    let mut query = RetValue::query(ret, call.func.ret);
-                    $(collect_out!($kind $t, $p, query, out_elem(call));)*
-                    query
-                })*
-                _ => None,
-            };
-            value.map(|v| format_query(call, &v))
+        fn replay_gl<G: Gl + ?Sized>(call: &Call, gl: &mut G) -> Option<Option<QueryValue>> {
+            replay_match!(call, gl; $($method $cname ($($p : $kind $t),*);)*)
         }
     };
 }
 
-crate::for_each_gl_function!(define_replay_call);
+macro_rules! define_replay_utility {
+    ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)? => $imp:path;)*) => {
+        /// Replays `call` if it is a GLU or GLUT call.
+        #[allow(unused_mut, unused_variables, unused_assignments, clippy::let_unit_value)]
+        fn replay_utility<G: Gl + ?Sized>(call: &Call, gl: &mut G) -> Option<Option<QueryValue>> {
+            replay_match!(call, gl; $($method $cname ($($p : $kind $t),*);)*)
+        }
+    };
+}
+
+crate::for_each_gl_function!(define_replay_gl);
+crate::for_each_utility_function!(define_replay_utility);
+
+/// Replays one call on `gl`; returns its query line (see [`format_query`]) when
+/// the call is a query.
+///
+/// Arguments convert to the C types as a C compiler would (`as f32` for a
+/// `GLfloat`, `as i16` for a `GLshort`, …); a [`Call`] built by hand with
+/// missing arguments gets zeros, never a panic. GLU and GLUT calls replay as
+/// the `Gl`'s `glu_*`/`glut_*` methods, which issue their GL calls on `gl`.
+pub fn replay_call<G: Gl + ?Sized>(call: &Call, gl: &mut G) -> Option<String> {
+    let sized;
+    let call = match read_pixels_sized(call, gl) {
+        Some(c) => {
+            sized = c;
+            &sized
+        }
+        None => call,
+    };
+    let value = replay_gl(call, gl)
+        .or_else(|| replay_utility(call, gl))
+        .flatten();
+    value.map(|v| format_query(call, &v))
+}
 
 /// A `glReadPixels` of `GL_RGBA`/`GL_UNSIGNED_BYTE` with its output array sized by the
 /// pack modes current in `gl` (a stream's array is the tightly packed size, which
@@ -253,24 +321,33 @@ pub fn replay<G: Gl + ?Sized>(stream: &Stream, gl: &mut G) -> Vec<String> {
 /// file with [`ReplayError::in_file`]).
 pub fn replay_minigl(stream: &Stream) -> Result<(crate::Context, Vec<String>), ReplayError> {
     let mut ctx = crate::Context::new(stream.width, stream.height).map_err(ReplayError::Context)?;
-    let (lines, calls) = replay_collecting(stream, &mut ctx);
+    let (lines, calls, memory) = replay_collecting(stream, &mut ctx);
     if !calls.is_empty() {
         return Err(ReplayError::Unmodelled {
             file: String::new(),
             calls,
         });
     }
+    if let Some((line, error)) = memory {
+        return Err(ReplayError::ClientMemory { line, error });
+    }
     Ok((ctx, lines))
 }
 
-/// Replays every call on `ctx`; returns the query lines and the calls that asked for
-/// unmodelled GL, each with its stream position.
-fn replay_collecting(
-    stream: &Stream,
-    ctx: &mut crate::Context,
-) -> (Vec<String>, Vec<UnmodelledCall>) {
+/// What replaying a stream on a context found besides its query lines.
+type Collected = (
+    Vec<String>,
+    Vec<UnmodelledCall>,
+    Option<(usize, crate::api::MemoryError)>,
+);
+
+/// Replays every call on `ctx`; returns the query lines, the calls that asked for
+/// unmodelled GL, each with its stream position, and the first draw that would have
+/// read past its client memory, with its stream line.
+fn replay_collecting(stream: &Stream, ctx: &mut crate::Context) -> Collected {
     let mut lines = Vec::new();
     let mut refused = Vec::new();
+    let mut memory = None;
     for call in &stream.calls {
         if let Some(line) = replay_call(call, ctx) {
             lines.push(line);
@@ -282,8 +359,11 @@ fn replay_collecting(
                 what: format!("{}({})", u.function, u.what),
             });
         }
+        if memory.is_none() {
+            memory = ctx.memory_error().map(|m| (call.line, m.clone()));
+        }
     }
-    (lines, refused)
+    (lines, refused, memory)
 }
 
 /// The calls of `stream` that ask minigl for GL outside the modelled subset, found by

@@ -27,6 +27,47 @@ pub enum Elem {
     Bool,
 }
 
+impl Elem {
+    /// Bytes one value takes in client memory.
+    pub fn size(self) -> usize {
+        match self {
+            Elem::F64 => 8,
+            Elem::F32 | Elem::I32 | Elem::U32 => 4,
+            Elem::I16 | Elem::U16 => 2,
+            Elem::I8 | Elem::U8 | Elem::Bool => 1,
+        }
+    }
+
+    /// The C type a GL type enum names in client memory (`GL_FLOAT` → `GLfloat`):
+    /// Table 5.2's `GL_2_BYTES` … `GL_4_BYTES` and any enum GL rejects read as bytes.
+    pub fn of_gl_type(ty: u32) -> Elem {
+        use crate::gl::*;
+        match ty {
+            GL_BYTE => Elem::I8,
+            GL_SHORT => Elem::I16,
+            GL_UNSIGNED_SHORT | GL_HALF_FLOAT => Elem::U16,
+            GL_INT => Elem::I32,
+            GL_UNSIGNED_INT | GL_INT_2_10_10_10_REV | GL_UNSIGNED_INT_2_10_10_10_REV => Elem::U32,
+            GL_FLOAT => Elem::F32,
+            GL_DOUBLE => Elem::F64,
+            _ => Elem::U8,
+        }
+    }
+}
+
+/// How the values of a client-memory argument are typed (the block is written as
+/// values of these C types, in order, repeating).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Layout {
+    /// The C type named by the `GLenum` argument at this parameter index.
+    TypeArg(usize),
+    /// `glInterleavedArrays`: the records of the format at this parameter index, with
+    /// the stride at the next index (bytes beyond a record's components are `GLubyte`s).
+    Interleaved(usize),
+    /// Always this C type.
+    Fixed(Elem),
+}
+
 /// How many values an array parameter holds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Count {
@@ -35,6 +76,8 @@ pub enum Count {
     /// Decided by the `pname` enum found at this parameter index
     /// (see [`pname_count`]).
     ByPname(usize),
+    /// The integer argument at this parameter index (`glMultiDrawArrays`' drawcount).
+    ByArg(usize),
 }
 
 /// One parameter of a GL function, in C order.
@@ -62,8 +105,12 @@ pub enum Param {
     UByte,
     /// `GLushort`.
     UShort,
-    /// `GLuint`.
+    /// `GLuint` (also a display list's or a GLU quadric's number).
     UInt,
+    /// `const GLvoid *` client memory, written inline as a block of values.
+    Memory(Layout),
+    /// `const GLvoid *const *`: several blocks (`glMultiDrawElements`), in braces.
+    Memories(Layout),
     /// `const T *` input array.
     Array(Elem, Count),
     /// `T *` output array of a query; not written in the stream, printed by the replayer.
@@ -77,10 +124,12 @@ pub enum Ret {
     Void,
     /// `GLenum` (glGetError).
     Enum,
-    /// `GLboolean` (glIsEnabled).
+    /// `GLboolean` (glIsEnabled), or GLU's `GLint` `GL_TRUE`/`GL_FALSE` (gluProject).
     Bool,
-    /// `const GLubyte *`, a NUL-terminated string or NULL (glGetString).
-    String,
+    /// `GLuint`: a name (glGenLists, gluNewQuadric), printed as a number.
+    UInt,
+    /// `const GLubyte *`: a C string or `NULL` (glGetString, gluErrorString).
+    Text,
 }
 
 /// A modelled function.
@@ -95,9 +144,17 @@ pub struct Signature {
 }
 
 impl Signature {
-    /// True for GLU helpers (matrix builders), which Mesa's GL library does not export.
+    /// True for GLU functions, which Mesa's GL library does not export.
     pub fn is_glu(&self) -> bool {
         self.name.starts_with("glu")
+    }
+    /// True for GLU and GLUT functions: replayed as the GL calls they issue.
+    pub fn is_utility(&self) -> bool {
+        self.is_glu() || self.name.starts_with("glut")
+    }
+    /// True when the first argument names a quadric `gluNewQuadric` returned.
+    pub fn takes_quadric(&self) -> bool {
+        self.is_glu() && (self.name.starts_with("gluQuadric") || QUADRIC_CALLS.contains(&self.name))
     }
     /// True when the call prints a line on replay (a return value or an output array).
     pub fn is_query(&self) -> bool {
@@ -204,6 +261,25 @@ sigs! {
     "glRectiv": [arr(E::I32, 2), arr(E::I32, 2)];
     "glRectfv": [arr(E::F32, 2), arr(E::F32, 2)];
     "glRectdv": [arr(E::F64, 2), arr(E::F64, 2)];
+    // 2.7 Vertex specification: texture coordinates, kept as current state.
+    "glTexCoord2f": [Float, Float];
+    // 2.8 Vertex arrays.
+    "glVertexPointer": [Int, Enum, Sizei, Memory(Layout::TypeArg(1))];
+    "glNormalPointer": [Enum, Sizei, Memory(Layout::TypeArg(0))];
+    "glColorPointer": [Int, Enum, Sizei, Memory(Layout::TypeArg(1))];
+    "glEdgeFlagPointer": [Sizei, Memory(Layout::Fixed(E::Bool))];
+    "glTexCoordPointer": [Int, Enum, Sizei, Memory(Layout::TypeArg(1))];
+    "glEnableClientState": [Enum];
+    "glDisableClientState": [Enum];
+    "glArrayElement": [Int];
+    "glDrawArrays": [Enum, Int, Sizei];
+    "glDrawElements": [Enum, Sizei, Enum, Memory(Layout::TypeArg(2))];
+    "glDrawRangeElements": [Enum, UInt, UInt, Sizei, Enum, Memory(Layout::TypeArg(4))];
+    "glMultiDrawArrays": [Enum, Array(E::I32, Count::ByArg(3)), Array(E::I32, Count::ByArg(3)), Sizei];
+    "glMultiDrawElements": [Enum, Array(E::I32, Count::ByArg(4)), Enum, Memories(Layout::TypeArg(2)), Sizei];
+    "glInterleavedArrays": [Enum, Sizei, Memory(Layout::Interleaved(0))];
+    "glPushClientAttrib": [Bitfield];
+    "glPopClientAttrib": [];
     // 2.10 Coordinate transformations.
     "glMatrixMode": [Enum];
     "glLoadIdentity": [];
@@ -275,12 +351,21 @@ sigs! {
     "glFinish": [];
     "glPushAttrib": [Bitfield];
     "glPopAttrib": [];
+    // 5.4 Display lists.
+    "glNewList": [UInt, Enum];
+    "glEndList": [];
+    "glCallList": [UInt];
+    "glCallLists": [Sizei, Enum, Memory(Layout::TypeArg(1))];
+    "glListBase": [UInt];
+    "glGenLists": [Sizei] -> UInt;
+    "glDeleteLists": [UInt, Sizei];
+    "glIsList": [UInt] -> Bool;
     // 6 State and state requests.
     "glEnable": [Enum];
     "glDisable": [Enum];
     "glIsEnabled": [Enum] -> Bool;
     "glGetError": [] -> Enum;
-    "glGetString": [Enum] -> String;
+    "glGetString": [Enum] -> Text;
     "glGetFloatv": [Enum, Out(E::F32, Count::ByPname(0))];
     "glGetDoublev": [Enum, Out(E::F64, Count::ByPname(0))];
     "glGetIntegerv": [Enum, Out(E::I32, Count::ByPname(0))];
@@ -290,11 +375,65 @@ sigs! {
     "glGetMaterialfv": [Enum, Enum, Out(E::F32, Count::ByPname(1))];
     "glGetMaterialiv": [Enum, Enum, Out(E::I32, Count::ByPname(1))];
     "glGetClipPlane": [Enum, Out(E::F64, Count::Fixed(4))];
-    // GLU matrix helpers.
+    // GLU 1.3: matrix helpers (section 4), projection, strings, quadrics (section 6).
     "gluPerspective": [Double, Double, Double, Double];
     "gluLookAt": [Double, Double, Double, Double, Double, Double, Double, Double, Double];
     "gluOrtho2D": [Double, Double, Double, Double];
+    "gluPickMatrix": [Double, Double, Double, Double, arr(E::I32, 4)];
+    "gluProject": [Double, Double, Double, arr(E::F64, 16), arr(E::F64, 16), arr(E::I32, 4), Out(E::F64, Count::Fixed(3))] -> Bool;
+    "gluUnProject": [Double, Double, Double, arr(E::F64, 16), arr(E::F64, 16), arr(E::I32, 4), Out(E::F64, Count::Fixed(3))] -> Bool;
+    "gluUnProject4": [Double, Double, Double, Double, arr(E::F64, 16), arr(E::F64, 16), arr(E::I32, 4), Double, Double, Out(E::F64, Count::Fixed(4))] -> Bool;
+    "gluErrorString": [Enum] -> Text;
+    "gluGetString": [Enum] -> Text;
+    "gluNewQuadric": [] -> UInt;
+    "gluQuadricNormals": [UInt, Enum];
+    "gluQuadricOrientation": [UInt, Enum];
+    "gluQuadricDrawStyle": [UInt, Enum];
+    "gluQuadricTexture": [UInt, Bool];
+    "gluSphere": [UInt, Double, Int, Int];
+    "gluCylinder": [UInt, Double, Double, Double, Int, Int];
+    "gluDisk": [UInt, Double, Double, Int, Int];
+    "gluPartialDisk": [UInt, Double, Double, Int, Int, Double, Double];
+    "gluDeleteQuadric": [UInt];
+    // GLUT: freeglut 3.4's shapes.
+    "glutSolidSphere": [Double, Int, Int];
+    "glutWireSphere": [Double, Int, Int];
+    "glutSolidCone": [Double, Double, Int, Int];
+    "glutWireCone": [Double, Double, Int, Int];
+    "glutSolidCylinder": [Double, Double, Int, Int];
+    "glutWireCylinder": [Double, Double, Int, Int];
+    "glutSolidTorus": [Double, Double, Int, Int];
+    "glutWireTorus": [Double, Double, Int, Int];
+    "glutSolidCube": [Double];
+    "glutWireCube": [Double];
+    "glutSolidTeapot": [Double];
+    "glutWireTeapot": [Double];
+    "glutSolidTeacup": [Double];
+    "glutWireTeacup": [Double];
+    "glutSolidTeaspoon": [Double];
+    "glutWireTeaspoon": [Double];
+    "glutSolidTetrahedron": [];
+    "glutWireTetrahedron": [];
+    "glutSolidOctahedron": [];
+    "glutWireOctahedron": [];
+    "glutSolidDodecahedron": [];
+    "glutWireDodecahedron": [];
+    "glutSolidIcosahedron": [];
+    "glutWireIcosahedron": [];
+    "glutSolidRhombicDodecahedron": [];
+    "glutWireRhombicDodecahedron": [];
+    "glutSolidSierpinskiSponge": [Int, arr(E::F64, 3), Double];
+    "glutWireSierpinskiSponge": [Int, arr(E::F64, 3), Double];
 }
+
+/// The GLU calls besides `gluQuadric*` whose first argument is a quadric.
+const QUADRIC_CALLS: &[&str] = &[
+    "gluSphere",
+    "gluCylinder",
+    "gluDisk",
+    "gluPartialDisk",
+    "gluDeleteQuadric",
+];
 
 /// The signature of a modelled function.
 pub fn signature(name: &str) -> Option<&'static Signature> {

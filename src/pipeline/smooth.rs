@@ -21,7 +21,7 @@
 use super::fragment::{Blend, DepthTest};
 use super::lines::WinVertex;
 use super::raster::{fragment, row_span, Target};
-use super::setup::{coverage, fixed_area, snap, snap_y_down, PlaneBasis};
+use super::setup::{coverage, fixed_area, setup_order, snap, snap_y_down, PlaneBasis};
 use crate::framebuffer::Framebuffer;
 
 /// A vertex of the quads made of a smooth line or point: window position (y measured
@@ -55,7 +55,9 @@ fn vertex(v: &WinVertex, dx: f32, dy: f32, attr: [f32; 4]) -> AaVertex {
     }
 }
 
-/// `min(max(x, 0), 1)`: NIR's `fsat`, lowered for llvmpipe.
+/// `min(max(x, 0), 1)`: NIR's `fsat`, lowered for llvmpipe (NaN gives 0, which
+/// `f32::clamp` would not).
+#[allow(clippy::manual_clamp)]
 fn sat(x: f32) -> f32 {
     x.max(0.0).min(1.0)
 }
@@ -75,18 +77,8 @@ fn line_quad(a: &WinVertex, b: &WinVertex, width: f32) -> [[AaVertex; 3]; 2] {
     }
     let (tw, tl) = (half_width, 0.5f32);
     let (hw, hl) = (half_width, half_length);
-    let v0 = vertex(
-        a,
-        -tl * c - tw * s,
-        -tl * s + tw * c,
-        [-hw, hw, -hl, hl],
-    );
-    let v1 = vertex(
-        a,
-        -tl * c - -tw * s,
-        -tl * s + -tw * c,
-        [hw, hw, -hl, hl],
-    );
+    let v0 = vertex(a, -tl * c - tw * s, -tl * s + tw * c, [-hw, hw, -hl, hl]);
+    let v1 = vertex(a, -tl * c - -tw * s, -tl * s + -tw * c, [hw, hw, -hl, hl]);
     let v2 = vertex(b, tl * c - tw * s, tl * s + tw * c, [-hw, hw, hl, hl]);
     let v3 = vertex(b, tl * c - -tw * s, tl * s + -tw * c, [hw, hw, hl, hl]);
     [[v2, v1, v0], [v3, v1, v2]]
@@ -164,10 +156,12 @@ fn raster<D: DepthTest, B: Blend>(
     if area == 0 {
         return;
     }
-    let Some(cov) = coverage(fixed, area, rect) else {
+    let Some(cov) = coverage(fixed, area, rect, i64::from(fb.height) - 1) else {
         return;
     };
-    let Some(basis) = PlaneBasis::new(tri.map(|v| [v.x, h - v.y_down])) else {
+    // Planes in llvmpipe's vertex order and y-down frame, as for any triangle.
+    let tri = setup_order(area).map(|i| tri[i]);
+    let Some(basis) = PlaneBasis::new(tri.map(|v| [v.x, v.y_down])) else {
         return;
     };
     let z = basis.plane(tri.map(|v| v.z));
@@ -182,7 +176,7 @@ fn raster<D: DepthTest, B: Blend>(
     for y in cov.y0..=cov.y1 {
         let c = cov.edges.each_ref().map(|e| e.at(cov.x0, y));
         let (lo, hi) = row_span(&cov.edges, c, cov.x0, cov.x1);
-        let fy = y as f32;
+        let fy = cov.plane_y(y);
         for x in lo.max(0)..=hi {
             let fx = x as f32;
             let r = 1.0 / inv_w.at(fx, fy);
@@ -204,7 +198,13 @@ fn raster<D: DepthTest, B: Blend>(
                 }
             };
             rgba[3] *= factor;
-            fragment::<D, B>(fb, target, y as usize * width + x as usize, z.at(fx, fy), rgba);
+            fragment::<D, B>(
+                fb,
+                target,
+                y as usize * width + x as usize,
+                z.at(fx, fy),
+                rgba,
+            );
         }
     }
 }

@@ -75,7 +75,12 @@ impl LineStipple {
 
     /// The segments of `a`–`b` the pattern turns on, handed to `emit` in order; the
     /// counter advances by the line's length.
-    pub fn segments(&mut self, a: &WinVertex, b: &WinVertex, mut emit: impl FnMut(&WinVertex, &WinVertex)) {
+    pub fn segments(
+        &mut self,
+        a: &WinVertex,
+        b: &WinVertex,
+        mut emit: impl FnMut(&WinVertex, &WinVertex),
+    ) {
         let (x0, y0) = (a.line_pos[0], a.line_pos[1]);
         let (x1, y1) = (b.line_pos[0], b.line_pos[1]);
         let length = if self.rectangular {

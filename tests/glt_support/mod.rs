@@ -13,6 +13,8 @@ use minigl::Gl;
 pub struct LogGl {
     /// One entry per call, in order.
     pub log: Vec<String>,
+    /// Unused: GLU and GLUT calls are logged, not run.
+    pub utility: minigl::utility::UtilityState,
 }
 
 /// Fills an output array with values that depend on position and call count.
@@ -59,6 +61,16 @@ impl Answer for u32 {
         [0, 0x0500, 0x0501, 0x0502][n % 4]
     }
 }
+impl Answer for i32 {
+    fn answer(n: usize) -> Self {
+        (n % 2) as i32
+    }
+}
+impl Answer for Option<&'static str> {
+    fn answer(n: usize) -> Self {
+        [None, Some("an answer")][n % 2]
+    }
+}
 
 macro_rules! log_arg {
     (val, $p:ident, $n:expr) => {
@@ -73,20 +85,48 @@ macro_rules! log_arg {
         }
         format!("out[{}]", $p.len())
     }};
+    (mem, $p:ident, $n:expr) => {
+        format!("{:?}", $p.bytes())
+    };
+    (mems, $p:ident, $n:expr) => {
+        format!(
+            "{:?}",
+            $p.iter().map(|m| m.bytes().to_vec()).collect::<Vec<_>>()
+        )
+    };
+}
+
+macro_rules! log_methods {
+    ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)?;)*) => {
+        $(
+            fn $method(&mut self $(, $p: minigl::gl_param_type!($kind $t))*) $(-> $ret)? {
+                let n = self.log.len();
+                let parts: Vec<String> = vec![$(log_arg!($kind, $p, n)),*];
+                self.log.push(format!("{}({})", $cname, parts.join(", ")));
+                $(<$ret as Answer>::answer(n))?
+            }
+        )*
+    };
+}
+
+/// GLU and GLUT calls are logged as themselves, not as the GL calls they issue.
+macro_rules! log_utility_methods {
+    ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)? => $imp:path;)*) => {
+        log_methods! { $($method $cname ($($p : $kind $t),*) $(-> $ret)?;)* }
+    };
 }
 
 macro_rules! log_gl {
     ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)?;)*) => {
         #[allow(clippy::too_many_arguments, unused_variables)]
         impl Gl for LogGl {
-            $(
-                fn $method(&mut self $(, $p: minigl::gl_param_type!($kind $t))*) $(-> $ret)? {
-                    let n = self.log.len();
-                    let parts: Vec<String> = vec![$(log_arg!($kind, $p, n)),*];
-                    self.log.push(format!("{}({})", $cname, parts.join(", ")));
-                    $(<$ret as Answer>::answer(n))?
-                }
-            )*
+            log_methods! { $($method $cname ($($p : $kind $t),*) $(-> $ret)?;)* }
+
+            fn utility_state(&mut self) -> &mut minigl::utility::UtilityState {
+                &mut self.utility
+            }
+
+            minigl::for_each_utility_function!(log_utility_methods);
         }
     };
 }
@@ -187,6 +227,7 @@ pub fn float64(r: &mut Lcg) -> f64 {
 /// A random call of `sig` as the parser would build it (Out lengths included).
 pub fn random_call(r: &mut Lcg, sig: &'static Signature, line: usize, exact: bool) -> Call {
     let mut args: Vec<Arg> = Vec::new();
+    let mut by_arg: Option<usize> = None;
     for (i, p) in sig.params.iter().enumerate() {
         let arg = match *p {
             Param::Float => Arg::Float(float32(r, exact)),
@@ -200,8 +241,26 @@ pub fn random_call(r: &mut Lcg, sig: &'static Signature, line: usize, exact: boo
                         }
                         _ => unreachable!(),
                     },
+                    // The count argument comes later; it is set to this length there.
+                    Count::ByArg(_) => *by_arg.get_or_insert_with(|| r.below(4) as usize),
                 };
                 Arg::Array((0..n).map(|_| elem_value(r, e, exact)).collect())
+            }
+            Param::Memory(_) | Param::Memories(_) => {
+                let record = minigl::glt::memory_record(sig, &args, i);
+                let block = |r: &mut Lcg| {
+                    let mut bytes = Vec::new();
+                    for k in 0..r.below(9) as usize {
+                        let e = record[k % record.len()];
+                        minigl::glt::encode_value(e, elem_value(r, e, true), &mut bytes);
+                    }
+                    minigl::gl::ClientMemory::from_bytes(&bytes)
+                };
+                if matches!(p, Param::Memories(_)) {
+                    Arg::Memories((0..r.below(3)).map(|_| block(r)).collect())
+                } else {
+                    Arg::Memory(block(r))
+                }
             }
             Param::Out(_, count) => {
                 let n = match count {
@@ -223,9 +282,17 @@ pub fn random_call(r: &mut Lcg, sig: &'static Signature, line: usize, exact: boo
                         Arg::Int(v) => pname_count(sig.name, v as u32).unwrap_or(0),
                         _ => unreachable!(),
                     },
+                    Count::ByArg(_) => 0,
                 };
                 Arg::Out(n)
             }
+            // Quadric 1 (gluNewQuadric comes first among the GLU calls, gluDeleteQuadric
+            // last), and small counts, which a stream must keep.
+            Param::UInt if sig.takes_quadric() => Arg::Int(1),
+            // GLUT refuses negative counts and sponges of more than 9 levels.
+            Param::Int if sig.name.contains("SierpinskiSponge") => Arg::Int(r.range(-1, 6)),
+            Param::Int if sig.name.starts_with("glut") => Arg::Int(r.range(0, 40)),
+            Param::Int if sig.is_utility() => Arg::Int(r.range(-3, 40)),
             _ if sig.name == "glReadPixels" && i >= 2 => Arg::Int(match i {
                 2 | 3 => r.range(-2, 20),
                 4 => [GL_RGBA, GL_RGB][r.below(2) as usize] as i64,
@@ -243,6 +310,14 @@ pub fn random_call(r: &mut Lcg, sig: &'static Signature, line: usize, exact: boo
             p => Arg::Int(int_for(r, p)),
         };
         args.push(arg);
+    }
+    // A count that sizes earlier arrays (glMultiDraw*): the arrays' length.
+    for (i, p) in sig.params.iter().enumerate() {
+        if let Param::Array(_, Count::ByArg(ci)) = *p {
+            if let Arg::Array(v) = &args[i] {
+                args[ci] = Arg::Int(v.len() as i64);
+            }
+        }
     }
     Call {
         func: sig,

@@ -48,6 +48,8 @@ impl LogCall {
 pub struct Log {
     /// The calls, in order.
     pub calls: Vec<LogCall>,
+    /// GLU's and GLUT's state (their calls are logged as the GL calls they issue).
+    pub utility: minigl::utility::UtilityState,
 }
 
 impl Log {
@@ -76,6 +78,16 @@ macro_rules! log_arg {
         let _ = &$p;
         LogArg::Out
     }};
+    (mem, $p:ident) => {
+        LogArg::Arr($p.bytes().iter().map(|&v| f64::from(v)).collect())
+    };
+    (mems, $p:ident) => {
+        LogArg::Arr(
+            $p.iter()
+                .flat_map(|m| m.bytes().iter().map(|&v| f64::from(v)))
+                .collect(),
+        )
+    };
 }
 
 macro_rules! impl_log {
@@ -88,6 +100,10 @@ macro_rules! impl_log {
                     Default::default()
                 }
             )*
+
+            fn utility_state(&mut self) -> &mut minigl::utility::UtilityState {
+                &mut self.utility
+            }
         }
     };
 }

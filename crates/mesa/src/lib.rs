@@ -44,6 +44,7 @@
 
 #![warn(missing_docs)]
 
+mod client;
 mod egl;
 mod env;
 mod error;
@@ -54,6 +55,7 @@ pub use error::MesaError;
 
 use glfns::GlFns;
 use minigl::gl::types::*;
+use minigl::gl::{GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT};
 use minigl::Gl;
 use std::cell::Cell;
 use std::ffi::{c_void, CStr};
@@ -283,6 +285,13 @@ pub struct MesaContext {
     native: Native,
     fns: GlFns,
     pixel_storei: PixelStorei,
+    /// Mesa's client state mirrored (`client.rs`); it keeps the arrays' blocks alive.
+    mirror: minigl::Context,
+    /// The block last passed for each array, kept alive too.
+    last_blocks: [minigl::gl::ClientMemory; client::SLOTS],
+    /// An error of a call refused before it reached Mesa, returned by `glGetError` first.
+    pending_error: GLenum,
+    memory_error: Option<String>,
     options: MesaOptions,
     renderer: String,
     version: String,
@@ -290,6 +299,8 @@ pub struct MesaContext {
     out_min: usize,
     /// Set when making the context current failed; calls are ignored from then on.
     failure: Option<MesaError>,
+    /// GLU's and GLUT's state for the `glu_*`/`glut_*` calls.
+    utility: minigl::utility::UtilityState,
     _not_send: PhantomData<*mut ()>,
 }
 
@@ -370,11 +381,16 @@ impl MesaContext {
             native,
             fns,
             pixel_storei,
+            mirror: minigl::Context::new(1, 1).expect("a 1x1 context"),
+            last_blocks: Default::default(),
+            pending_error: 0,
+            memory_error: None,
             options,
             renderer,
             version,
             out_min: glfns::PAD,
             failure: None,
+            utility: minigl::utility::UtilityState::default(),
             _not_send: PhantomData,
         };
         let mut longest = glfns::PAD;
@@ -390,6 +406,13 @@ impl MesaContext {
             }
         }
         ctx.out_min = longest;
+        // Start from the `.glt` format's initial buffers, colour all 0 and depth 1.0,
+        // as minigl does: an EGL pbuffer's contents are undefined until drawn (EGL 1.5
+        // section 3.5.2) and llvmpipe leaves them so. With the initial clear colour
+        // (0, 0, 0, 0) and clear depth 1.0 of a new context, one clear gives exactly
+        // these buffers and changes no GL state.
+        ctx.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        ctx.status()?;
         Ok(ctx)
     }
 
@@ -666,7 +689,16 @@ pub fn replay(
         height: stream.height,
         ..options
     })?;
-    let lines = minigl::glt::replay(stream, &mut ctx);
+    let mut lines = Vec::new();
+    for call in &stream.calls {
+        lines.extend(minigl::glt::replay_call(call, &mut ctx));
+        if let Some(detail) = ctx.memory_error() {
+            return Err(MesaError::ClientMemory {
+                line: call.line,
+                detail: detail.to_string(),
+            });
+        }
+    }
     ctx.status()?;
     Ok((ctx, lines))
 }
