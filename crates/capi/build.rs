@@ -20,10 +20,14 @@ fn main() {
     let functions = manifest.join("../../src/api/functions.rs");
     println!("cargo:rerun-if-changed={}", functions.display());
     let mut provided = BTreeSet::new();
-    // minigl's modelled functions: every `"glName"` literal of the list.
+    // minigl's modelled GL functions: every `"glName"` literal of the list. Its GLU and
+    // GLUT calls (`"gluName"`, `"glutName"`) are exported only where this crate does so
+    // by hand (`gl_exports.rs` wraps the GL list alone).
     let text = fs::read_to_string(&functions).expect("minigl's src/api/functions.rs");
     for name in quoted_names(&text) {
-        provided.insert(name);
+        if !name.starts_with("glu") {
+            provided.insert(name);
+        }
     }
     // Hand-written exports of this crate.
     let src = manifest.join("src");
