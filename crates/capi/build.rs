@@ -20,14 +20,10 @@ fn main() {
     let functions = manifest.join("../../src/api/functions.rs");
     println!("cargo:rerun-if-changed={}", functions.display());
     let mut provided = BTreeSet::new();
-    // minigl's modelled GL functions: every `"glName"` literal of the list. Its GLU and
-    // GLUT calls (`"gluName"`, `"glutName"`) are exported only where this crate does so
-    // by hand (`gl_exports.rs` wraps the GL list alone).
+    // minigl's modelled functions: every `"glName"` literal of the list.
     let text = fs::read_to_string(&functions).expect("minigl's src/api/functions.rs");
     for name in quoted_names(&text) {
-        if !name.starts_with("glu") {
-            provided.insert(name);
-        }
+        provided.insert(name);
     }
     // Hand-written exports of this crate.
     let src = manifest.join("src");

@@ -4,15 +4,17 @@
 //!   `libOSMesa`; GLUT programs on freeglut under Xvfb, their frames taken by the
 //!   preloaded `tests/c/capture.c` at the points minigl's headless GLUT takes them);
 //! - **preloaded**: the same binary with `LD_PRELOAD=libminigl_c.so`, no display;
-//! - **linked**: built with minigl's own headers against `libminigl_c.so` alone.
+//! - **linked**: built with minigl's own headers against `libminigl_c.so` alone, and
+//!   again with the system's headers (both must match).
 //!
 //! Every frame of the two minigl runs is compared with the reference under the class
 //! the program's first line names (`/* minigl-test: KIND CLASS key=value… */`, classes
 //! as in the conformance corpus). Keys: `bg=R,G,B` the clear colour (for coverage),
-//! `frames=N` GLUT frames, `glu=system` link the system's libGLU in the linked build
-//! too, `stdout=same` the program's output must equal the reference's, `needs=F,…`
-//! features whose functions must be modelled for the program to run (it is skipped,
-//! saying so, while one of them is a reporting stub).
+//! `frames=N` GLUT frames, `glu=system` link the system's libGLU before minigl in the
+//! linked build (libGLU's functions run, their GL calls on minigl), `stdout=same` the
+//! program's output must equal the reference's, `needs=F,…` features whose functions
+//! must be modelled for the program to run (it is skipped, saying so, while one of
+//! them is a reporting stub).
 //!
 //! The table of results is printed and written to `target/c-programs.md`.
 
@@ -104,26 +106,34 @@ fn missing_features(p: &Program) -> Vec<&'static str> {
     p.needs
         .iter()
         .map(|f| feature_function(f))
-        .filter(|(func, _)| {
-            minigl_c::unmodelled::STUBBED.contains(func) || minigl_c::gl_exports::pending(func)
-        })
+        .filter(|(func, _)| minigl_c::unmodelled::STUBBED.contains(func))
         .map(|(_, what)| what)
         .collect()
 }
 
 fn cc(p: &Program, out: &Path, minigl: bool) -> Result<(), String> {
+    cc_with(p, out, minigl, true)
+}
+
+/// Compiles `p`: against Mesa, or (`minigl`) linked with minigl alone, with minigl's
+/// headers (`own_headers`) or the system's.
+fn cc_with(p: &Program, out: &Path, minigl: bool, own_headers: bool) -> Result<(), String> {
     let mut cmd = Command::new("cc");
     cmd.arg("-O1").arg("-o").arg(out).arg(&p.path);
     cmd.arg("-I").arg(repo().join("examples/c"));
     if minigl {
         let lib = lib_dir();
-        cmd.arg("-I").arg(repo().join("crates/capi/include"));
-        cmd.arg(format!("-L{}", lib.display()))
-            .arg("-lminigl_c")
-            .arg(format!("-Wl,-rpath,{}", lib.display()));
+        if own_headers {
+            cmd.arg("-I").arg(repo().join("crates/capi/include"));
+        }
+        cmd.arg(format!("-L{}", lib.display()));
         if p.system_glu {
+            // libGLU first: its functions are the ones called, and its GL calls
+            // resolve to minigl's (libGL, which libGLU needs, comes later).
             cmd.arg("-lGLU");
         }
+        cmd.arg("-lminigl_c")
+            .arg(format!("-Wl,-rpath,{}", lib.display()));
     } else if p.glut {
         cmd.args(["-lglut", "-lGLU", "-lGL"]);
     } else {
@@ -137,6 +147,16 @@ fn cc(p: &Program, out: &Path, minigl: bool) -> Result<(), String> {
             out.display(),
             String::from_utf8_lossy(&o.stderr)
         ));
+    }
+    if minigl && p.system_glu {
+        let d = Command::new("readelf").arg("-d").arg(out).output();
+        let dynamic = d.map(|d| String::from_utf8_lossy(&d.stdout).into_owned());
+        if !dynamic.as_deref().unwrap_or("").contains("[libGLU.so.1]") {
+            return Err(format!(
+                "{} does not use the system's libGLU",
+                out.display()
+            ));
+        }
     }
     Ok(())
 }
@@ -405,6 +425,19 @@ fn run_program(p: &Program, work: &Path, xvfb: Option<&Xvfb>, capture: Option<&P
         Ok(()) => check(p, &reference, minigl_run(&minigl_bin, "linked", false)),
         Err(e) => Err(e),
     };
+    // Linked again, compiled with the system's headers (Mesa's GL/gl.h, GL/glu.h,
+    // freeglut's GL/glut.h): it must match as well.
+    let system_bin = dir.join("minigl-system-headers");
+    let system = cc_with(p, &system_bin, true, false).and_then(|()| {
+        check(
+            p,
+            &reference,
+            minigl_run(&system_bin, "system-headers", false),
+        )
+    });
+    if let (Ok(_), Err(e)) = (&outcome.linked, system) {
+        outcome.linked = Err(format!("with the system's headers: {e}"));
+    }
     outcome
 }
 
@@ -535,6 +568,56 @@ fn minigl_trace_records_a_replayable_stream() {
     assert_eq!(text.matches("# glutSwapBuffers").count(), 2, "{text}");
     assert!(text.contains("glRotatef 10.0 0.0 0.0 1.0"), "{text}");
     minigl::glt::parse(&text, "spin.glt").unwrap();
+    std::fs::remove_dir_all(&work).ok();
+}
+
+/// Client arrays in a trace: the programs that draw from C arrays (interleaved,
+/// strided, ranged, multi-draws, `glArrayElement`, lists compiled from arrays, GLU
+/// quadrics) write every draw with the arrays it reads, and the trace replays on
+/// minigl to the program's own frame byte for byte, and on Mesa (OSMesa, llvmpipe)
+/// within the program's class.
+#[test]
+fn traced_client_arrays_replay_on_minigl_and_mesa() {
+    let work = std::env::temp_dir().join(format!("minigl-c-trace-arrays-{}", std::process::id()));
+    std::fs::create_dir_all(&work).unwrap();
+    for name in ["osmesa_array_paths", "osmesa_lists_arrays_quadrics"] {
+        let program = parse_program(&repo().join(format!("examples/c/{name}.c"))).unwrap();
+        let bin = work.join(name);
+        cc(&program, &bin, true).unwrap();
+        let trace = work.join(format!("{name}.glt"));
+        let frame_path = work.join(format!("{name}.ppm"));
+        let mut cmd = Command::new(&bin);
+        cmd.arg(&frame_path).env("MINIGL_TRACE", &trace);
+        let (status, _, err) = run(cmd);
+        assert_eq!(status, Some(0), "{name}: {err}");
+        let text = std::fs::read_to_string(&trace).unwrap();
+        assert!(
+            text.lines()
+                .any(|l| l.starts_with("glVertexPointer") && l.contains('{') && !l.contains("{}")),
+            "{name}: the trace carries the arrays"
+        );
+        let stream = minigl::glt::parse(&text, &trace.display().to_string()).unwrap();
+        let (ctx, _) = minigl::glt::replay_minigl(&stream).unwrap();
+        let frame = read_image(&frame_path).unwrap();
+        assert_eq!(
+            frame,
+            read_image_from(ctx.to_image()),
+            "{name}: the trace replays on minigl to the program's frame"
+        );
+        let mesa = minigl_conformance::run::render_mesa(
+            &stream,
+            minigl_mesa::Backend::OsMesa,
+            minigl_mesa::Driver::Llvmpipe,
+        )
+        .unwrap();
+        let c = compare(
+            program.class,
+            &frame,
+            &read_image_from(mesa.image),
+            program.bg,
+        );
+        assert!(c.passed(), "{name} on Mesa: {}", c.failures.join("; "));
+    }
     std::fs::remove_dir_all(&work).ok();
 }
 
