@@ -74,6 +74,6 @@ pub mod utility;
 
 pub use api::{
     ArrayType, Context, ContextError, Gl, GlArrays, GlError, IndexType, MemoryError, Primitive,
-    Unmodelled, VertexArrays,
+    Unmodelled, UnmodelledPolicy, VertexArrays,
 };
 pub use profile::Profile;

@@ -82,7 +82,7 @@ fn light_index(c: &Call) -> Option<usize> {
 }
 
 /// `glMaterialf GL_FRONT GL_SHININESS 0`.
-fn zero_front_shininess(line: usize) -> Option<Call> {
+fn zero_front_shininess(line: usize, col: usize) -> Option<Call> {
     Some(Call {
         func: glt::signature("glMaterialf")?,
         args: vec![
@@ -91,6 +91,7 @@ fn zero_front_shininess(line: usize) -> Option<Call> {
             Arg::Float(0.0),
         ],
         line,
+        col,
     })
 }
 
@@ -170,7 +171,7 @@ pub fn for_mesa(stream: &Stream) -> Cow<'_, Stream> {
                 }
             }
             "glBegin" if t.zero_shininess_departure() => {
-                if let Some(m) = zero_front_shininess(c.line) {
+                if let Some(m) = zero_front_shininess(c.line, c.col) {
                     out.push(m);
                     changed = true;
                 }

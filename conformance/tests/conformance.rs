@@ -135,6 +135,11 @@ const ENUMS_NOT_IN_THE_CORPUS: &[&str] = &[
     "GL_UNSIGNED_INT",
     "GL_FLOAT",
     "GL_DOUBLE",
+    "GL_BGR",
+    "GL_DEPTH_COMPONENT16",
+    "GL_INTENSITY",
+    "GL_R3_G3_B2",
+    "GL_FUNC_ADD",
     // Vertex array formats outside the modelled subset: interleaved formats with
     // texture coordinates, BGRA colour arrays.
     "GL_T2F_V3F",
@@ -145,6 +150,36 @@ const ENUMS_NOT_IN_THE_CORPUS: &[&str] = &[
     "GL_T2F_C4F_N3F_V3F",
     "GL_T4F_C4F_N3F_V4F",
     "GL_BGRA",
+    // Capabilities, queries and formats outside the modelled subset that the API layer
+    // names to refuse them (or to save them in the attribute stack).
+    "GL_COLOR_SUM",
+    "GL_DEPTH_COMPONENT",
+    "GL_MAP1_COLOR_4",
+    "GL_MAP1_INDEX",
+    "GL_MAP1_NORMAL",
+    "GL_MAP1_TEXTURE_COORD_1",
+    "GL_MAP1_TEXTURE_COORD_2",
+    "GL_MAP1_TEXTURE_COORD_3",
+    "GL_MAP1_TEXTURE_COORD_4",
+    "GL_MAP1_VERTEX_3",
+    "GL_MAP1_VERTEX_4",
+    "GL_MAP2_COLOR_4",
+    "GL_MAP2_INDEX",
+    "GL_MAP2_NORMAL",
+    "GL_MAP2_TEXTURE_COORD_1",
+    "GL_MAP2_TEXTURE_COORD_2",
+    "GL_MAP2_TEXTURE_COORD_3",
+    "GL_MAP2_TEXTURE_COORD_4",
+    "GL_MAP2_VERTEX_3",
+    "GL_MAP2_VERTEX_4",
+    "GL_MAX_TEXTURE_SIZE",
+    "GL_SRC1_ALPHA",
+    "GL_TEXTURE_3D",
+    "GL_TEXTURE_CUBE_MAP",
+    "GL_TEXTURE_GEN_Q",
+    "GL_TEXTURE_GEN_R",
+    "GL_TEXTURE_GEN_S",
+    "GL_TEXTURE_GEN_T",
     // minigl extensions.
     "GL_PHONG_WIN",
     "GL_PHONG_HINT_WIN",
@@ -156,18 +191,39 @@ const ENUMS_NOT_IN_THE_CORPUS: &[&str] = &[
     "GL_OUT_OF_MEMORY",
 ];
 
-/// Every other enumerant appears in some case.
+/// The `GL_` names minigl's API and pipeline layers use (`src/api/`, `src/pipeline/`):
+/// the enumerants whose behaviour minigl models.
+fn modelled_enums() -> HashSet<String> {
+    let src = root().join("../src");
+    let mut names = HashSet::new();
+    for dir in ["api", "pipeline"] {
+        for path in case::files_below(&src.join(dir), &["rs"]).unwrap() {
+            let text = std::fs::read_to_string(&path).unwrap();
+            for word in text.split(|ch: char| !(ch.is_ascii_alphanumeric() || ch == '_')) {
+                if word.starts_with("GL_") && minigl::gl::enum_value(word).is_some() {
+                    names.insert(word.to_string());
+                }
+            }
+        }
+    }
+    names
+}
+
+/// Every other enumerant minigl models appears in some case.
 #[test]
 fn every_enum_is_exercised() {
     let text: String = cases().iter().map(|c| c.text.as_str()).collect();
     let used: HashSet<&str> = text
         .split(|ch: char| !(ch.is_ascii_alphanumeric() || ch == '_'))
         .collect();
-    let missing: Vec<&str> = minigl::gl::ENUM_NAMES
+    let modelled = modelled_enums();
+    assert!(modelled.len() > 150, "{}", modelled.len());
+    let mut missing: Vec<&str> = modelled
         .iter()
-        .map(|(n, _)| *n)
+        .map(String::as_str)
         .filter(|n| !used.contains(n) && !ENUMS_NOT_IN_THE_CORPUS.contains(n))
         .collect();
+    missing.sort();
     assert!(missing.is_empty(), "enumerants no case uses: {missing:?}");
 }
 

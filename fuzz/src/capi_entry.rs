@@ -75,6 +75,7 @@ fn random_call(b: &mut Bytes) -> Option<glt::Call> {
         func,
         args,
         line: 0,
+        col: 0,
     };
     // Result arrays are as long as the call writes (the replayer's rule), small reads only.
     for i in 0..call.func.params.len() {
@@ -108,7 +109,7 @@ fn null_call(which: usize) {
             3 => c::read_pixels(0, 0, 4, 4, 0x1908, 0x1401, std::ptr::null_mut()),
             4 => c::load_matrixd(std::ptr::null()),
             5 => c::get_clip_plane(0x3000, std::ptr::null_mut()),
-            6 => minigl_c::composite::rect_fv(std::ptr::null(), std::ptr::null()),
+            6 => c::rectfv(std::ptr::null(), std::ptr::null()),
             7 => {
                 minigl_c::strings::gl_get_string(0x1F02);
             }

@@ -46,8 +46,10 @@ impl std::fmt::Display for ContextError {
 impl std::error::Error for ContextError {}
 
 /// A real GL feature that minigl does not model, used through a modelled function
-/// (e.g. `glEnable(GL_TEXTURE_2D)`). minigl never ignores such a call silently: the
-/// first one is kept and reported by [`Context::unmodelled`].
+/// (e.g. `glEnable(GL_TEXTURE_2D)`). minigl never ignores such a call silently: every
+/// one is kept (the first [`MAX_UNMODELLED_KEPT`]) and reported by
+/// [`Gl::unmodelled`](crate::Gl::unmodelled) and [`Gl::unmodelled_calls`](crate::Gl::unmodelled_calls),
+/// and at once as the context's [`UnmodelledPolicy`] says.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Unmodelled {
     /// The GL function called.
@@ -67,6 +69,38 @@ impl std::fmt::Display for Unmodelled {
 }
 
 impl std::error::Error for Unmodelled {}
+
+/// Most unmodelled calls a context keeps (it counts them all).
+pub const MAX_UNMODELLED_KEPT: usize = 4096;
+
+/// What a [`Context`] does at once when a call asks for GL outside the modelled subset
+/// ([`Context::set_unmodelled_policy`]). Every policy also records the call
+/// ([`Gl::unmodelled_calls`](crate::Gl::unmodelled_calls)).
+#[derive(Clone, Default)]
+pub enum UnmodelledPolicy {
+    /// Only record it; GL's error flag stays as GL would leave it (the default).
+    #[default]
+    Record,
+    /// Strict: also raise `GL_INVALID_OPERATION`, so a program checking `glGetError`
+    /// finds out at that call (GL itself raises no error: the feature exists in GL).
+    GlError,
+    /// Strict: also call this function with the call, at once.
+    Callback(std::sync::Arc<dyn Fn(&Unmodelled) + Send + Sync>),
+    /// Strict: panic with the call's description (only for programs that opt in, e.g. a
+    /// port's tests).
+    Panic,
+}
+
+impl std::fmt::Debug for UnmodelledPolicy {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            UnmodelledPolicy::Record => "Record",
+            UnmodelledPolicy::GlError => "GlError",
+            UnmodelledPolicy::Callback(_) => "Callback(..)",
+            UnmodelledPolicy::Panic => "Panic",
+        })
+    }
+}
 
 /// A draw that would read past the end of its client memory (a vertex array, the
 /// indices or the list names): it draws nothing and sets `GL_INVALID_OPERATION`; the
@@ -129,9 +163,14 @@ pub struct Context {
     pub(crate) memory_error: Option<MemoryError>,
     /// Resolved per-vertex state, rebuilt after any state change.
     pub(crate) vertex_setup: Option<VertexSetup>,
-    pub(crate) unmodelled: Option<Unmodelled>,
+    /// Unmodelled calls (the first [`MAX_UNMODELLED_KEPT`]) and how many there were.
+    pub(crate) unmodelled: Vec<Unmodelled>,
+    pub(crate) unmodelled_count: usize,
+    pub(crate) unmodelled_policy: UnmodelledPolicy,
     /// Capabilities outside the subset that were enabled (for `glIsEnabled`).
     pub(crate) unmodelled_caps: Vec<GLenum>,
+    /// `glPushAttrib`'s stack (`GL_ATTRIB_STACK_DEPTH` entries).
+    pub(crate) attrib_stack: Vec<super::attrib::AttribEntry>,
     /// Rendering profile and rasterizer threads (`crate::profile`).
     pub(crate) profile: crate::profile::Profile,
     pub(crate) threads: usize,
@@ -165,8 +204,11 @@ impl Context {
             memory_error: None,
             vertex_setup: None,
             utility: crate::utility::UtilityState::default(),
-            unmodelled: None,
+            unmodelled: Vec::new(),
+            unmodelled_count: 0,
+            unmodelled_policy: UnmodelledPolicy::Record,
             unmodelled_caps: Vec::new(),
+            attrib_stack: Vec::new(),
             profile: crate::profile::Profile::Exact,
             threads: 1,
             has_depth: true,
@@ -246,9 +288,25 @@ impl Context {
         self.begin_mode.is_some()
     }
 
-    /// The first use of a GL feature outside the modelled subset, if any.
+    /// The first call that asked for GL outside the modelled subset, if any (the same as
+    /// [`Gl::unmodelled`](crate::Gl::unmodelled), without the trait in scope).
     pub fn unmodelled(&self) -> Option<&Unmodelled> {
-        self.unmodelled.as_ref()
+        self.unmodelled.first()
+    }
+
+    /// Sets what the context does at once when a call asks for GL outside the modelled
+    /// subset (recording it always happens).
+    ///
+    /// ```
+    /// use minigl::{gl::*, Context, Gl, UnmodelledPolicy};
+    /// let mut gl = Context::new(8, 8).unwrap();
+    /// gl.set_unmodelled_policy(UnmodelledPolicy::GlError);
+    /// gl.enable(GL_TEXTURE_2D);
+    /// assert_eq!(gl.get_error(), GL_INVALID_OPERATION);
+    /// assert_eq!(gl.unmodelled().unwrap().to_string(), "glEnable(GL_TEXTURE_2D) is outside the modelled subset");
+    /// ```
+    pub fn set_unmodelled_policy(&mut self, policy: UnmodelledPolicy) {
+        self.unmodelled_policy = policy;
     }
 
     /// True between `glBegin` and `glEnd`.
@@ -273,10 +331,18 @@ impl Context {
         }
     }
 
-    /// Records an unmodelled feature (the first one is kept).
+    /// Records a call outside the modelled subset and reports it as the policy says.
     pub(crate) fn set_unmodelled(&mut self, function: &'static str, what: String) {
-        if self.unmodelled.is_none() {
-            self.unmodelled = Some(Unmodelled { function, what });
+        let u = Unmodelled { function, what };
+        self.unmodelled_count += 1;
+        match &self.unmodelled_policy {
+            UnmodelledPolicy::Record => {}
+            UnmodelledPolicy::GlError => self.set_error(GL_INVALID_OPERATION),
+            UnmodelledPolicy::Callback(f) => f(&u),
+            UnmodelledPolicy::Panic => panic!("minigl: {u}"),
+        }
+        if self.unmodelled.len() < MAX_UNMODELLED_KEPT {
+            self.unmodelled.push(u);
         }
     }
 
@@ -381,12 +447,26 @@ impl Context {
         if let Some(cut) = before {
             self.apply_cut(cut);
         }
-        let v = self.process_vertex([x, y, z, w]);
+        let mut v = self.process_vertex([x, y, z, w]);
+        v.edge = self.state.edge_flag;
         self.vertices.push(v);
         if full {
             if let Some(cut) = self.imm.full(self.vertices.len()) {
                 self.apply_cut(cut);
             }
         }
+    }
+
+    /// `glRect` (GL 1.5 section 2.9), issued as Mesa issues it: `glBegin(GL_QUADS)`, the
+    /// corners (x1, y1), (x2, y1), (x2, y2), (x1, y2) as `glVertex2f`, `glEnd`.
+    pub(crate) fn rect_impl(&mut self, [x1, y1, x2, y2]: [f32; 4]) {
+        if self.inside_begin_end() {
+            return;
+        }
+        self.begin_impl(GL_QUADS);
+        for (x, y) in [(x1, y1), (x2, y1), (x2, y2), (x1, y2)] {
+            self.vertex_impl(x, y, 0.0, 1.0, 2);
+        }
+        self.end_impl();
     }
 }

@@ -59,6 +59,8 @@ const IMMEDIATE: &[&str] = &[
     "glGenLists",
     "glDeleteLists",
     "glReadPixels",
+    "glPixelStorei",
+    "glPixelStoref",
     "glFlush",
     "glFinish",
     "glVertexPointer",
@@ -156,6 +158,19 @@ macro_rules! define_dispatch {
 
             fn utility_state(&mut self) -> &mut $crate::utility::UtilityState {
                 &mut self.utility
+            }
+
+            fn unmodelled_calls(&self) -> &[$crate::Unmodelled] {
+                &self.unmodelled
+            }
+
+            fn unmodelled_count(&self) -> usize {
+                self.unmodelled_count
+            }
+
+            fn read_pixels_len(&mut self, width: GLsizei, height: GLsizei) -> usize {
+                super::pixels::read_pixels_len(&self.state.pack, width, height)
+                    .unwrap_or(usize::MAX)
             }
         }
     };

@@ -24,8 +24,10 @@ pub struct Call {
     pub func: &'static super::Signature,
     /// Arguments in C order, one per parameter.
     pub args: Vec<Arg>,
-    /// 1-based source line (0 for recorded calls).
+    /// 1-based source line (for a recorded call, its line in the written stream).
     pub line: usize,
+    /// 1-based column of the function name on its line (1 for a recorded call).
+    pub col: usize,
 }
 
 /// A parsed `.glt` stream.
@@ -50,7 +52,7 @@ pub enum QueryValue {
     Ints(Vec<i64>),
     /// glGetFloatv, glGetDoublev, glGetLightfv, glGetMaterialfv, glGetClipPlane.
     Floats(Vec<f64>),
-    /// glReadPixels.
+    /// glReadPixels, glGetPolygonStipple.
     Bytes(Vec<u8>),
     /// A C string (gluErrorString), `None` for `NULL`.
     Text(Option<String>),

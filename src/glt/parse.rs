@@ -5,10 +5,10 @@
 
 use std::path::Path;
 
-use super::error::{ParseError, ParseErrorKind as K};
+use super::error::{ParseError, ParseErrorKind as K, UnmodelledCall};
+use super::{is_unmodelled, SIGNATURES};
 use super::{pname_count, signature, Arg, Call, Count, Elem, Param, Signature, Stream};
-use super::{SIGNATURES, UNMODELLED};
-use crate::gl::{self, ENUM_NAMES};
+use crate::gl;
 
 /// Framebuffer width and height of a stream without `@size`.
 pub const DEFAULT_SIZE: u32 = 256;
@@ -33,6 +33,9 @@ pub fn parse(text: &str, file: &str) -> Result<Stream, ParseError> {
         calls: Vec::new(),
     };
     let mut size_line: Option<usize> = None;
+    // Calls of functions outside the modelled subset: every one is reported, with the
+    // modelled calls' own refusals (`glEnable(GL_TEXTURE_2D)`), once the rest parses.
+    let mut unmodelled: Vec<UnmodelledCall> = Vec::new();
     let mut names = super::utility::StreamNames::default();
     let code = strip_comments(text, file)?;
     for (i, line) in code.lines().enumerate() {
@@ -62,13 +65,37 @@ pub fn parse(text: &str, file: &str) -> Result<Stream, ParseError> {
                 .position(|t| t.tok == Tok::Semi)
                 .map_or(rest.len(), |i| i + 1);
             let call_toks = &rest[..end];
-            let call = lp.call(call_toks)?;
+            rest = &rest[end..];
+            let call = match lp.call(call_toks) {
+                Ok(call) => call,
+                Err(e) if e.kind == K::Unmodelled => {
+                    unmodelled.push(UnmodelledCall {
+                        line: e.line,
+                        col: e.col,
+                        what: call_toks[0].tok.text().to_string(),
+                    });
+                    continue;
+                }
+                Err(e) => return Err(e),
+            };
             if let Err((arg, kind, message)) = names.check(&call) {
                 return Err(lp.err(kind, lp.arg_col(call_toks, arg), message));
             }
             stream.calls.push(call);
-            rest = &rest[end..];
         }
+    }
+    if !unmodelled.is_empty() {
+        unmodelled.extend(super::replay::unmodelled_in(&stream));
+        unmodelled.sort_by_key(|c| (c.line, c.col));
+        let (line, col) = (unmodelled[0].line, unmodelled[0].col);
+        return Err(ParseError {
+            file: file.to_string(),
+            line,
+            col,
+            kind: K::Unmodelled,
+            message: format!("{} is outside the modelled subset", unmodelled[0].what),
+            unmodelled,
+        });
     }
     Ok(stream)
 }
@@ -130,6 +157,7 @@ fn strip_comments(text: &str, file: &str) -> Result<String, ParseError> {
             col,
             kind: K::Syntax,
             message: "unterminated comment: `/*` has no `*/`".to_string(),
+            unmodelled: Vec::new(),
         });
     }
     Ok(out)
@@ -145,6 +173,7 @@ pub fn parse_file(path: impl AsRef<Path>) -> Result<Stream, ParseError> {
         col: 0,
         kind: K::Io,
         message: format!("cannot read the stream: {e}"),
+        unmodelled: Vec::new(),
     })?;
     match std::str::from_utf8(&bytes) {
         Ok(text) => parse(text, &file),
@@ -159,6 +188,7 @@ pub fn parse_file(path: impl AsRef<Path>) -> Result<Stream, ParseError> {
                 col,
                 kind: K::Io,
                 message: "the stream is not UTF-8 text".to_string(),
+                unmodelled: Vec::new(),
             })
         }
     }
@@ -301,6 +331,7 @@ impl Ty {
             Param::Short => Ty::Short,
             Param::Byte => Ty::Byte,
             Param::UByte => Ty::UByte,
+            Param::UShort => Ty::UShort,
             Param::UInt => Ty::UInt,
             Param::Array(e, _) | Param::Out(e, _) => Ty::of_elem(e),
             Param::Memory(_) | Param::Memories(_) => Ty::UByte,
@@ -314,9 +345,9 @@ impl Ty {
             Elem::I16 => Ty::Short,
             Elem::I8 => Ty::Byte,
             Elem::U8 => Ty::UByte,
-            Elem::Bool => Ty::Bool,
             Elem::U16 => Ty::UShort,
             Elem::U32 => Ty::UInt,
+            Elem::Bool => Ty::Bool,
         }
     }
     fn c_name(self) -> &'static str {
@@ -346,11 +377,11 @@ impl Ty {
         match self {
             Ty::Enum | Ty::Bitfield => (0, i128::from(u32::MAX)),
             Ty::Bool | Ty::UByte => (0, 255),
+            Ty::UShort => (0, i128::from(u16::MAX)),
+            Ty::UInt => (0, i128::from(u32::MAX)),
             Ty::Int | Ty::Sizei => (i128::from(i32::MIN), i128::from(i32::MAX)),
             Ty::Short => (i128::from(i16::MIN), i128::from(i16::MAX)),
             Ty::Byte => (i128::from(i8::MIN), i128::from(i8::MAX)),
-            Ty::UShort => (0, i128::from(u16::MAX)),
-            Ty::UInt => (0, i128::from(u32::MAX)),
             Ty::Float | Ty::Double => (i128::MIN, i128::MAX),
         }
     }
@@ -559,6 +590,7 @@ impl<'a> LineParser<'a> {
             col,
             kind,
             message: message.into(),
+            unmodelled: Vec::new(),
         }
     }
 
@@ -697,7 +729,7 @@ impl<'a> LineParser<'a> {
             ));
         };
         let Some(sig) = signature(name) else {
-            if UNMODELLED.contains(&name) {
+            if is_unmodelled(name) {
                 return Err(self.err(
                     K::Unmodelled,
                     first.col,
@@ -721,6 +753,7 @@ impl<'a> LineParser<'a> {
             func: sig,
             args,
             line: self.line,
+            col: first.col,
         })
     }
 
@@ -1260,7 +1293,7 @@ impl<'a> LineParser<'a> {
                 match gl::enum_value(w) {
                     Some(v) => Num::Int(i128::from(v)),
                     None => {
-                        let near = suggest(w, ENUM_NAMES.iter().map(|(n, _)| *n));
+                        let near = suggest(w, gl::all_enums().map(|e| e.name));
                         return Err(self.err(
                             K::UnknownEnum,
                             col,
@@ -1272,8 +1305,8 @@ impl<'a> LineParser<'a> {
                     }
                 }
             } else if ty.is_enumlike() {
-                let near = suggest(&format!("GL_{w}"), ENUM_NAMES.iter().map(|(n, _)| *n))
-                    .or_else(|| suggest(w, ENUM_NAMES.iter().map(|(n, _)| *n)));
+                let near = suggest(&format!("GL_{w}"), gl::all_enums().map(|e| e.name))
+                    .or_else(|| suggest(w, gl::all_enums().map(|e| e.name)));
                 return Err(self.err(
                     K::UnknownEnum,
                     col,

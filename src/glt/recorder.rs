@@ -135,6 +135,7 @@ pub fn make_call(name: &str, mut args: Vec<Arg>) -> Option<Call> {
         func,
         args,
         line: 0,
+        col: 1,
     })
 }
 
@@ -156,7 +157,7 @@ macro_rules! record_int {
         }
     )*};
 }
-record_int!(i32, u32, i16, i8, u8);
+record_int!(i32, u32, i16, u16, i8, u8);
 
 macro_rules! record_float {
     ($($t:ty),*) => {$(
@@ -222,6 +223,15 @@ macro_rules! define_recorder {
     ($($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)?;)*) => {
         #[allow(clippy::too_many_arguments)]
         impl<G: Gl> Gl for Recorder<G> {
+            fn unmodelled_calls(&self) -> &[crate::Unmodelled] {
+                self.inner.unmodelled_calls()
+            }
+            fn unmodelled_count(&self) -> usize {
+                self.inner.unmodelled_count()
+            }
+            fn read_pixels_len(&mut self, width: GLsizei, height: GLsizei) -> usize {
+                self.inner.read_pixels_len(width, height)
+            }
             record_methods! { $($method $cname ($($p : $kind $t),*) $(-> $ret)?;)* }
 
             fn utility_state(&mut self) -> &mut $crate::utility::UtilityState {

@@ -2,7 +2,7 @@
 //! trait method with its arguments converted to the C types, and each query
 //! prints one line with [`format_query`].
 
-use super::error::ReplayError;
+use super::error::{ReplayError, UnmodelledCall};
 use super::format::format_query;
 use super::{Arg, Call, Elem, Param, QueryValue, Ret, Stream};
 use crate::gl::types::*;
@@ -41,7 +41,7 @@ macro_rules! scalar {
         }
     )*};
 }
-scalar!(f32, f64, i32, u32, i16, i8, u8);
+scalar!(f32, f64, i32, u32, i16, u16, i8, u8);
 
 /// The values of an input array argument, converted (missing values are 0).
 fn array_vec<T: Scalar>(a: Option<&Arg>) -> Vec<T> {
@@ -95,6 +95,12 @@ impl RetValue for () {
 impl RetValue for u8 {
     fn query(self, _: Ret) -> Option<QueryValue> {
         Some(QueryValue::Bools(vec![self != 0]))
+    }
+}
+
+impl RetValue for Option<String> {
+    fn query(self, _: Ret) -> Option<QueryValue> {
+        Some(QueryValue::Text(self))
     }
 }
 
@@ -254,10 +260,43 @@ crate::for_each_utility_function!(define_replay_utility);
 /// missing arguments gets zeros, never a panic. GLU and GLUT calls replay as
 /// the `Gl`'s `glu_*`/`glut_*` methods, which issue their GL calls on `gl`.
 pub fn replay_call<G: Gl + ?Sized>(call: &Call, gl: &mut G) -> Option<String> {
+    let sized;
+    let call = match read_pixels_sized(call, gl) {
+        Some(c) => {
+            sized = c;
+            &sized
+        }
+        None => call,
+    };
     let value = replay_gl(call, gl)
         .or_else(|| replay_utility(call, gl))
         .flatten();
     value.map(|v| format_query(call, &v))
+}
+
+/// A `glReadPixels` of `GL_RGBA`/`GL_UNSIGNED_BYTE` with its output array sized by the
+/// pack modes current in `gl` (a stream's array is the tightly packed size, which
+/// `glPixelStorei(GL_PACK_*)` can change); `None` for any other call.
+fn read_pixels_sized<G: Gl + ?Sized>(call: &Call, gl: &mut G) -> Option<Call> {
+    if call.func.name != "glReadPixels" {
+        return None;
+    }
+    let int = |i: usize| match call.args.get(i) {
+        Some(Arg::Int(v)) => Some(*v),
+        _ => None,
+    };
+    let rgba = int(4) == Some(i64::from(crate::gl::GL_RGBA))
+        && int(5) == Some(i64::from(crate::gl::GL_UNSIGNED_BYTE));
+    let (w, h) = (int(2)?, int(3)?);
+    if !rgba || w <= 0 || h <= 0 {
+        return None;
+    }
+    let n = gl.read_pixels_len(w as GLsizei, h as GLsizei).min(MAX_OUT);
+    let mut sized = call.clone();
+    if let Some(out) = sized.args.get_mut(6) {
+        *out = Arg::Out(n);
+    }
+    Some(sized)
 }
 
 /// Replays every call of `stream` on `gl`, in order; returns the query lines.
@@ -276,28 +315,62 @@ pub fn replay<G: Gl + ?Sized>(stream: &Stream, gl: &mut G) -> Vec<String> {
 /// stream's size; returns the context (its colour buffer is the result) and
 /// the query lines.
 ///
-/// The first call that uses GL outside the modelled subset
-/// ([`Context::unmodelled`](crate::Context::unmodelled)) stops the replay with
-/// an error naming its line.
+/// A stream with calls outside the modelled subset
+/// ([`Gl::unmodelled_calls`](crate::Gl::unmodelled_calls)) is replayed to its end
+/// and refused with every such call listed ([`ReplayError::Unmodelled`]; name the
+/// file with [`ReplayError::in_file`]).
 pub fn replay_minigl(stream: &Stream) -> Result<(crate::Context, Vec<String>), ReplayError> {
     let mut ctx = crate::Context::new(stream.width, stream.height).map_err(ReplayError::Context)?;
-    let mut lines = Vec::new();
-    for call in &stream.calls {
-        if let Some(line) = replay_call(call, &mut ctx) {
-            lines.push(line);
-        }
-        if let Some(u) = ctx.unmodelled() {
-            return Err(ReplayError::Unmodelled {
-                line: call.line,
-                unmodelled: u.clone(),
-            });
-        }
-        if let Some(m) = ctx.memory_error() {
-            return Err(ReplayError::ClientMemory {
-                line: call.line,
-                error: m.clone(),
-            });
-        }
+    let (lines, calls, memory) = replay_collecting(stream, &mut ctx);
+    if !calls.is_empty() {
+        return Err(ReplayError::Unmodelled {
+            file: String::new(),
+            calls,
+        });
+    }
+    if let Some((line, error)) = memory {
+        return Err(ReplayError::ClientMemory { line, error });
     }
     Ok((ctx, lines))
+}
+
+/// What replaying a stream on a context found besides its query lines.
+type Collected = (
+    Vec<String>,
+    Vec<UnmodelledCall>,
+    Option<(usize, crate::api::MemoryError)>,
+);
+
+/// Replays every call on `ctx`; returns the query lines, the calls that asked for
+/// unmodelled GL, each with its stream position, and the first draw that would have
+/// read past its client memory, with its stream line.
+fn replay_collecting(stream: &Stream, ctx: &mut crate::Context) -> Collected {
+    let mut lines = Vec::new();
+    let mut refused = Vec::new();
+    let mut memory = None;
+    for call in &stream.calls {
+        if let Some(line) = replay_call(call, ctx) {
+            lines.push(line);
+        }
+        for u in ctx.unmodelled.drain(..) {
+            refused.push(UnmodelledCall {
+                line: call.line,
+                col: call.col,
+                what: format!("{}({})", u.function, u.what),
+            });
+        }
+        if memory.is_none() {
+            memory = ctx.memory_error().map(|m| (call.line, m.clone()));
+        }
+    }
+    (lines, refused, memory)
+}
+
+/// The calls of `stream` that ask minigl for GL outside the modelled subset, found by
+/// replaying it on a 1×1 context (what is modelled does not depend on the size).
+pub(crate) fn unmodelled_in(stream: &Stream) -> Vec<UnmodelledCall> {
+    match crate::Context::new(1, 1) {
+        Ok(mut ctx) => replay_collecting(stream, &mut ctx).1,
+        Err(_) => Vec::new(),
+    }
 }

@@ -19,12 +19,12 @@ pub enum Elem {
     I8,
     /// `GLubyte`
     U8,
+    /// `GLushort`
+    U16,
+    /// `GLuint`
+    U32,
     /// `GLboolean`
     Bool,
-    /// `GLushort` (client memory only)
-    U16,
-    /// `GLuint` (client memory only)
-    U32,
 }
 
 impl Elem {
@@ -103,7 +103,9 @@ pub enum Param {
     Byte,
     /// `GLubyte`.
     UByte,
-    /// `GLuint` (a display list's or a GLU quadric's number).
+    /// `GLushort`.
+    UShort,
+    /// `GLuint` (also a display list's or a GLU quadric's number).
     UInt,
     /// `const GLvoid *` client memory, written inline as a block of values.
     Memory(Layout),
@@ -126,7 +128,7 @@ pub enum Ret {
     Bool,
     /// `GLuint`: a name (glGenLists, gluNewQuadric), printed as a number.
     UInt,
-    /// `const GLubyte *`: a C string or `NULL` (gluErrorString).
+    /// `const GLubyte *`: a C string or `NULL` (glGetString, gluErrorString).
     Text,
 }
 
@@ -228,11 +230,40 @@ sigs! {
     "glColor4dv": [arr(E::F64, 4)];
     "glColor3ubv": [arr(E::U8, 3)];
     "glColor4ubv": [arr(E::U8, 4)];
-    // 2.7 Vertex specification: texture coordinates, kept as current state.
-    "glTexCoord2f": [Float, Float];
-    // 2.6.2 Edge flag; 2.8 Vertex arrays.
+    "glColor3b": [Byte, Byte, Byte];
+    "glColor4b": [Byte, Byte, Byte, Byte];
+    "glColor3s": [Short, Short, Short];
+    "glColor4s": [Short, Short, Short, Short];
+    "glColor3i": [Int, Int, Int];
+    "glColor4i": [Int, Int, Int, Int];
+    "glColor3us": [UShort, UShort, UShort];
+    "glColor4us": [UShort, UShort, UShort, UShort];
+    "glColor3ui": [UInt, UInt, UInt];
+    "glColor4ui": [UInt, UInt, UInt, UInt];
+    "glColor3bv": [arr(E::I8, 3)];
+    "glColor4bv": [arr(E::I8, 4)];
+    "glColor3sv": [arr(E::I16, 3)];
+    "glColor4sv": [arr(E::I16, 4)];
+    "glColor3iv": [arr(E::I32, 3)];
+    "glColor4iv": [arr(E::I32, 4)];
+    "glColor3usv": [arr(E::U16, 3)];
+    "glColor4usv": [arr(E::U16, 4)];
+    "glColor3uiv": [arr(E::U32, 3)];
+    "glColor4uiv": [arr(E::U32, 4)];
     "glEdgeFlag": [Bool];
     "glEdgeFlagv": [arr(E::Bool, 1)];
+    // 2.9 Rectangles.
+    "glRects": [Short, Short, Short, Short];
+    "glRecti": [Int, Int, Int, Int];
+    "glRectf": [Float, Float, Float, Float];
+    "glRectd": [Double, Double, Double, Double];
+    "glRectsv": [arr(E::I16, 2), arr(E::I16, 2)];
+    "glRectiv": [arr(E::I32, 2), arr(E::I32, 2)];
+    "glRectfv": [arr(E::F32, 2), arr(E::F32, 2)];
+    "glRectdv": [arr(E::F64, 2), arr(E::F64, 2)];
+    // 2.7 Vertex specification: texture coordinates, kept as current state.
+    "glTexCoord2f": [Float, Float];
+    // 2.8 Vertex arrays.
     "glVertexPointer": [Int, Enum, Sizei, Memory(Layout::TypeArg(1))];
     "glNormalPointer": [Enum, Sizei, Memory(Layout::TypeArg(0))];
     "glColorPointer": [Int, Enum, Sizei, Memory(Layout::TypeArg(1))];
@@ -288,6 +319,9 @@ sigs! {
     // 3 Rasterization.
     "glPointSize": [Float];
     "glLineWidth": [Float];
+    "glLineStipple": [Int, UShort];
+    "glPolygonStipple": [arr(E::U8, 128)];
+    "glGetPolygonStipple": [Out(E::U8, Count::Fixed(128))];
     "glCullFace": [Enum];
     "glFrontFace": [Enum];
     "glPolygonMode": [Enum, Enum];
@@ -297,15 +331,26 @@ sigs! {
     "glScissor": [Int, Int, Sizei, Sizei];
     "glDepthFunc": [Enum];
     "glDepthMask": [Bool];
+    "glAlphaFunc": [Enum, Float];
     "glBlendFunc": [Enum, Enum];
+    "glBlendFuncSeparate": [Enum, Enum, Enum, Enum];
+    "glBlendEquation": [Enum];
+    "glBlendColor": [Float, Float, Float, Float];
+    "glLogicOp": [Enum];
+    "glDrawBuffer": [Enum];
+    "glReadBuffer": [Enum];
     "glColorMask": [Bool, Bool, Bool, Bool];
     "glClear": [Bitfield];
     "glClearColor": [Float, Float, Float, Float];
     "glClearDepth": [Double];
+    "glPixelStorei": [Enum, Int];
+    "glPixelStoref": [Enum, Float];
     "glReadPixels": [Int, Int, Sizei, Sizei, Enum, Enum, Out(E::U8, Count::Fixed(0))];
     // 5 Special functions.
     "glFlush": [];
     "glFinish": [];
+    "glPushAttrib": [Bitfield];
+    "glPopAttrib": [];
     // 5.4 Display lists.
     "glNewList": [UInt, Enum];
     "glEndList": [];
@@ -320,12 +365,15 @@ sigs! {
     "glDisable": [Enum];
     "glIsEnabled": [Enum] -> Bool;
     "glGetError": [] -> Enum;
+    "glGetString": [Enum] -> Text;
     "glGetFloatv": [Enum, Out(E::F32, Count::ByPname(0))];
     "glGetDoublev": [Enum, Out(E::F64, Count::ByPname(0))];
     "glGetIntegerv": [Enum, Out(E::I32, Count::ByPname(0))];
     "glGetBooleanv": [Enum, Out(E::Bool, Count::ByPname(0))];
     "glGetLightfv": [Enum, Enum, Out(E::F32, Count::ByPname(1))];
+    "glGetLightiv": [Enum, Enum, Out(E::I32, Count::ByPname(1))];
     "glGetMaterialfv": [Enum, Enum, Out(E::F32, Count::ByPname(1))];
+    "glGetMaterialiv": [Enum, Enum, Out(E::I32, Count::ByPname(1))];
     "glGetClipPlane": [Enum, Out(E::F64, Count::Fixed(4))];
     // GLU 1.3: matrix helpers (section 4), projection, strings, quadrics (section 6).
     "gluPerspective": [Double, Double, Double, Double];
@@ -392,117 +440,79 @@ pub fn signature(name: &str) -> Option<&'static Signature> {
     SIGNATURES.iter().find(|s| s.name == name)
 }
 
-/// Real GL 1.x functions that minigl does not model: naming one in a stream is
-/// the error "outside the modelled subset", not "unknown function".
-pub const UNMODELLED: &[&str] = &[
-    "glAccum",
-    "glAlphaFunc",
-    "glBindTexture",
-    "glBitmap",
-    "glBlendColor",
-    "glBlendEquation",
-    "glClearAccum",
-    "glClearIndex",
-    "glClearStencil",
-    "glCopyPixels",
-    "glCopyTexImage2D",
-    "glDeleteTextures",
-    "glDrawBuffer",
-    "glDrawPixels",
-    "glEvalCoord1f",
-    "glEvalCoord2f",
-    "glEvalMesh1",
-    "glEvalMesh2",
-    "glFeedbackBuffer",
-    "glFogf",
-    "glFogfv",
-    "glFogi",
-    "glFogiv",
-    "glGenTextures",
-    "glGetTexImage",
-    "glIndexf",
-    "glIndexi",
-    "glInitNames",
-    "glLineStipple",
-    "glLoadName",
-    "glLogicOp",
-    "glMap1f",
-    "glMap2f",
-    "glMapGrid1f",
-    "glMapGrid2f",
-    "glPassThrough",
-    "glPixelMapfv",
-    "glPixelStoref",
-    "glPixelStorei",
-    "glPixelTransferf",
-    "glPixelTransferi",
-    "glPixelZoom",
-    "glPolygonStipple",
-    "glPopAttrib",
-    "glPopName",
-    "glPrioritizeTextures",
-    "glPushAttrib",
-    "glPushName",
-    "glRasterPos2f",
-    "glRasterPos3f",
-    "glReadBuffer",
-    "glRectf",
-    "glRecti",
-    "glRenderMode",
-    "glSelectBuffer",
-    "glStencilFunc",
-    "glStencilMask",
-    "glStencilOp",
-    "glTexCoord1f",
-    "glTexCoord3f",
-    "glTexCoord4f",
-    "glTexCoord2fv",
-    "glTexEnvf",
-    "glTexEnvi",
-    "glTexEnvfv",
-    "glTexGenf",
-    "glTexGeni",
-    "glTexGenfv",
-    "glTexImage1D",
-    "glTexImage2D",
-    "glTexParameterf",
-    "glTexParameteri",
-    "glTexParameterfv",
-    "glTexSubImage2D",
-    "glColor3i",
-    "glColor3s",
-    "glColor3b",
-    "glColor3ui",
-    "glColor3us",
-    "glColor4i",
-    "glColor4s",
-    "glColor4b",
-    "glColor4ui",
-    "glColor4us",
-    "glSecondaryColor3f",
-    "glMultiTexCoord2f",
-    "glActiveTexture",
-    "glClientActiveTexture",
-    "glGetString",
-    "glGetPointerv",
-    "glGetTexParameterfv",
-    "glGetLightiv",
-    "glGetMaterialiv",
-    "glIsTexture",
+/// Every GLU 1.3 function (`glu.h`), modelled or not.
+pub const GLU_FUNCTIONS: &[&str] = &[
+    "gluBeginCurve",
+    "gluBeginPolygon",
+    "gluBeginSurface",
+    "gluBeginTrim",
+    "gluBuild1DMipmapLevels",
     "gluBuild1DMipmaps",
+    "gluBuild2DMipmapLevels",
     "gluBuild2DMipmaps",
-    "gluScaleImage",
+    "gluBuild3DMipmapLevels",
+    "gluBuild3DMipmaps",
     "gluCheckExtension",
-    "gluQuadricCallback",
-    "gluNewTess",
+    "gluCylinder",
+    "gluDeleteNurbsRenderer",
+    "gluDeleteQuadric",
     "gluDeleteTess",
-    "gluTessBeginPolygon",
-    "gluTessVertex",
-    "gluTessCallback",
+    "gluDisk",
+    "gluEndCurve",
+    "gluEndPolygon",
+    "gluEndSurface",
+    "gluEndTrim",
+    "gluErrorString",
+    "gluGetNurbsProperty",
+    "gluGetString",
+    "gluGetTessProperty",
+    "gluLoadSamplingMatrices",
+    "gluLookAt",
     "gluNewNurbsRenderer",
-    "gluNurbsSurface",
+    "gluNewQuadric",
+    "gluNewTess",
+    "gluNextContour",
+    "gluNurbsCallback",
+    "gluNurbsCallbackData",
+    "gluNurbsCallbackDataEXT",
     "gluNurbsCurve",
+    "gluNurbsProperty",
+    "gluNurbsSurface",
+    "gluOrtho2D",
+    "gluPartialDisk",
+    "gluPerspective",
+    "gluPickMatrix",
+    "gluProject",
+    "gluPwlCurve",
+    "gluQuadricCallback",
+    "gluQuadricDrawStyle",
+    "gluQuadricNormals",
+    "gluQuadricOrientation",
+    "gluQuadricTexture",
+    "gluScaleImage",
+    "gluSphere",
+    "gluTessBeginContour",
+    "gluTessBeginPolygon",
+    "gluTessCallback",
+    "gluTessEndContour",
+    "gluTessEndPolygon",
+    "gluTessNormal",
+    "gluTessProperty",
+    "gluTessVertex",
+    "gluUnProject",
+    "gluUnProject4",
 ];
+
+/// Whether `name` is a real GL 1.x function (see [`crate::gl::registry`]) or GLU
+/// function that minigl does not model: naming one in a stream is the error
+/// "outside the modelled subset", not "unknown function".
+pub fn is_unmodelled(name: &str) -> bool {
+    signature(name).is_none()
+        && (crate::gl::registry::GL1X_FUNCTIONS
+            .iter()
+            .any(|f| f.name == name)
+            || GLU_FUNCTIONS.contains(&name))
+}
 
 /// Number of values the array parameter of `func` carries for `pname`, or `None`
 /// when `pname` is not valid for it (then GL raises GL_INVALID_ENUM on the call,
@@ -539,93 +549,4 @@ pub fn pname_count(func: &str, pname: u32) -> Option<usize> {
     }
 }
 
-/// Number of values `glGet*v(pname)` returns, for the state minigl models.
-pub fn get_count(pname: u32) -> Option<usize> {
-    use crate::gl::*;
-    Some(match pname {
-        // Vertex arrays and display lists (GL 1.5 Tables 6.6-6.8, 6.31).
-        GL_VERTEX_ARRAY
-        | GL_NORMAL_ARRAY
-        | GL_COLOR_ARRAY
-        | GL_INDEX_ARRAY
-        | GL_TEXTURE_COORD_ARRAY
-        | GL_EDGE_FLAG_ARRAY
-        | GL_FOG_COORD_ARRAY
-        | GL_SECONDARY_COLOR_ARRAY
-        | GL_VERTEX_ARRAY_SIZE
-        | GL_VERTEX_ARRAY_TYPE
-        | GL_VERTEX_ARRAY_STRIDE
-        | GL_NORMAL_ARRAY_TYPE
-        | GL_NORMAL_ARRAY_STRIDE
-        | GL_COLOR_ARRAY_SIZE
-        | GL_COLOR_ARRAY_TYPE
-        | GL_COLOR_ARRAY_STRIDE
-        | GL_TEXTURE_COORD_ARRAY_SIZE
-        | GL_TEXTURE_COORD_ARRAY_TYPE
-        | GL_TEXTURE_COORD_ARRAY_STRIDE
-        | GL_EDGE_FLAG_ARRAY_STRIDE
-        | GL_EDGE_FLAG
-        | GL_CLIENT_ATTRIB_STACK_DEPTH
-        | GL_MAX_CLIENT_ATTRIB_STACK_DEPTH
-        | GL_LIST_BASE
-        | GL_LIST_INDEX
-        | GL_LIST_MODE
-        | GL_MAX_LIST_NESTING => 1,
-        GL_MODELVIEW_MATRIX | GL_PROJECTION_MATRIX => 16,
-        GL_CURRENT_COLOR
-        | GL_VIEWPORT
-        | GL_SCISSOR_BOX
-        | GL_COLOR_CLEAR_VALUE
-        | GL_COLOR_WRITEMASK
-        | GL_LIGHT_MODEL_AMBIENT
-        | GL_CURRENT_TEXTURE_COORDS => 4,
-        GL_CURRENT_NORMAL => 3,
-        GL_DEPTH_RANGE | GL_POLYGON_MODE | GL_MAX_VIEWPORT_DIMS | GL_POINT_SIZE_RANGE
-        | GL_LINE_WIDTH_RANGE => 2,
-        GL_POINT_SIZE
-        | GL_LINE_WIDTH
-        | GL_CULL_FACE_MODE
-        | GL_FRONT_FACE
-        | GL_SHADE_MODEL
-        | GL_COLOR_MATERIAL_FACE
-        | GL_COLOR_MATERIAL_PARAMETER
-        | GL_DEPTH_WRITEMASK
-        | GL_DEPTH_CLEAR_VALUE
-        | GL_DEPTH_FUNC
-        | GL_MATRIX_MODE
-        | GL_MODELVIEW_STACK_DEPTH
-        | GL_PROJECTION_STACK_DEPTH
-        | GL_BLEND_DST
-        | GL_BLEND_SRC
-        | GL_MAX_LIGHTS
-        | GL_MAX_CLIP_PLANES
-        | GL_MAX_MODELVIEW_STACK_DEPTH
-        | GL_MAX_PROJECTION_STACK_DEPTH
-        | GL_SUBPIXEL_BITS
-        | GL_RED_BITS
-        | GL_GREEN_BITS
-        | GL_BLUE_BITS
-        | GL_ALPHA_BITS
-        | GL_DEPTH_BITS
-        | GL_POLYGON_OFFSET_UNITS
-        | GL_POLYGON_OFFSET_FACTOR
-        | GL_LIGHT_MODEL_LOCAL_VIEWER
-        | GL_LIGHT_MODEL_TWO_SIDE
-        | GL_LIGHT_MODEL_COLOR_CONTROL
-        | GL_PERSPECTIVE_CORRECTION_HINT
-        | GL_CULL_FACE
-        | GL_LIGHTING
-        | GL_DEPTH_TEST
-        | GL_BLEND
-        | GL_SCISSOR_TEST
-        | GL_NORMALIZE
-        | GL_RESCALE_NORMAL
-        | GL_COLOR_MATERIAL
-        | GL_LIGHT0..=GL_LIGHT7
-        | GL_CLIP_PLANE0..=GL_CLIP_PLANE5
-        | GL_POLYGON_OFFSET_FILL
-        | GL_POLYGON_OFFSET_LINE
-        | GL_POLYGON_OFFSET_POINT => 1,
-        _ => return None,
-    })
-}
+pub use crate::api::get::get_count;

@@ -5,7 +5,8 @@
 //!
 //! Stages, in order, each in its own module:
 //! [`vertex`] (transform, [`lighting`]) → [`primitive`] (assembly) → [`clip`] →
-//! [`setup`] (fixed point, fill rule, planes) → [`raster`] / [`lines`] → [`fragment`].
+//! [`setup`] (fixed point, fill rule, planes) → [`raster`] / [`lines`] (with [`stipple`]
+//! and [`smooth`] lines and points) → [`fragment`].
 
 pub mod clip;
 pub mod fast;
@@ -15,11 +16,13 @@ pub mod lines;
 pub mod primitive;
 pub mod raster;
 pub mod setup;
+pub mod smooth;
+pub mod stipple;
 pub mod vertex;
 
 use crate::profile::Profile;
 use clip::{clip_line, clip_polygon, ClipPlanes};
-use fragment::{Blend, BlendFunc, DepthTest};
+use fragment::{Blend, DepthTest, Ops};
 use lighting::LightSetup;
 use lines::{draw_line, draw_point, WinVertex};
 use primitive::{assemble, Assembled};
@@ -28,10 +31,11 @@ use raster::{
     Stripe, Target, WithSecondary,
 };
 use setup::{coverage, fixed_area, setup_order, snap, snap_y_down, Plane, PlaneBasis};
+use stipple::LineStipple;
 use vertex::Vertex;
 
 use crate::framebuffer::Framebuffer;
-use crate::gl::GLenum;
+use crate::gl::{GLenum, GL_LINES, GL_POLYGON, GL_QUADS, GL_QUAD_STRIP};
 
 /// How colour varies across a primitive.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -96,8 +100,6 @@ pub struct DrawState {
     /// Flat shading of a colour that varies per vertex: llvmpipe's fragment shader then
     /// has a constant-interpolated input (`primitive::Path::Direct`).
     pub flat_inputs: bool,
-    /// `GL_POLYGON_STIPPLE` enabled (Mesa's draw module applies it in its pipeline).
-    pub polygon_stipple: bool,
     /// Vertices carry a separate secondary colour.
     pub separate_specular: bool,
     /// Perspective-correct interpolation.
@@ -106,14 +108,23 @@ pub struct DrawState {
     pub depth: DepthMode,
     /// `glDepthMask`.
     pub depth_write: bool,
-    /// Blending, when enabled.
-    pub blend: Option<BlendFunc>,
+    /// Alpha test, blending and logic op.
+    pub ops: Ops,
     /// `glColorMask` as a byte mask.
     pub color_mask: u32,
     /// `glPointSize`.
     pub point_size: f32,
     /// `glLineWidth`.
     pub line_width: f32,
+    /// `GL_LINE_STIPPLE`: (repeat factor, pattern), when enabled with a pattern that is not all ones.
+    pub line_stipple: Option<(u32, u16)>,
+    /// `GL_POLYGON_STIPPLE`: the pattern, when enabled (row `y mod 32` of the window, bit
+    /// `31 - x mod 32` of the row: a pixel is drawn where the bit is set).
+    pub polygon_stipple: Option<[u32; 32]>,
+    /// `GL_LINE_SMOOTH`.
+    pub line_smooth: bool,
+    /// `GL_POINT_SMOOTH`.
+    pub point_smooth: bool,
     /// Lights for per-fragment lighting.
     pub lights: Option<LightSetup>,
     /// Rendering profile (`crate::profile`).
@@ -135,7 +146,7 @@ impl DrawState {
     /// pipeline for (`llvmpipe_create_rasterizer_state`: unfilled modes, after the
     /// state tracker's culled-face simplification, smooth points and lines, stipples).
     pub fn draw_offsets(&self) -> bool {
-        self.unfilled() || self.pipeline_features || self.polygon_stipple
+        self.unfilled() || self.pipeline_features || self.polygon_stipple.is_some()
     }
 
     /// Whether a face is drawn unfilled, after Mesa's state tracker gave a culled face
@@ -239,9 +250,10 @@ pub fn draw(fb: &mut Framebuffer, ds: &DrawState, mode: GLenum, verts: &[Vertex]
     use fragment::*;
     macro_rules! with_blend {
         ($d:ty) => {
-            match ds.blend {
-                None => run::<$d, Replace>(fb, ds, Replace, mode, verts),
-                Some(b) => run::<$d, BlendFunc>(fb, ds, b, mode, verts),
+            match ds.ops {
+                Ops::Replace => run::<$d, Replace>(fb, ds, Replace, mode, verts),
+                Ops::Blend(b) => run::<$d, BlendFunc>(fb, ds, b, mode, verts),
+                Ops::General(g) => run::<$d, FragmentOps>(fb, ds, g, mode, verts),
             }
         };
     }
@@ -276,7 +288,7 @@ fn run<D: DepthTest, B: Blend + Send>(
         && estimate_pixels(ds, verts, &prims) >= PARALLEL_MIN_PIXELS;
     if !parallel {
         let width = fb.width as usize;
-        Drawer::<D, B>::new(Dest::Whole(fb), width, ds, blend).run(&prims, verts);
+        Drawer::<D, B>::new(Dest::Whole(fb), width, ds, blend, mode).run(&prims, verts);
         return;
     }
     let width = fb.width as usize;
@@ -287,11 +299,11 @@ fn run<D: DepthTest, B: Blend + Send>(
         for stripes in bands {
             let prims = &prims;
             s.spawn(move || {
-                Drawer::<D, B>::new(Dest::Band(stripes), width, ds, blend).run(prims, verts)
+                Drawer::<D, B>::new(Dest::Band(stripes), width, ds, blend, mode).run(prims, verts)
             });
         }
         if let Some(stripes) = mine {
-            Drawer::<D, B>::new(Dest::Band(stripes), width, ds, blend).run(&prims, verts);
+            Drawer::<D, B>::new(Dest::Band(stripes), width, ds, blend, mode).run(&prims, verts);
         }
     });
 }
@@ -338,22 +350,106 @@ struct Drawer<'a, D, B> {
     width: usize,
     ds: &'a DrawState,
     target: Target<B>,
+    /// The `glBegin` mode.
+    mode: GLenum,
+    /// Line stipple's counter, when stipple is on.
+    stipple: Option<LineStipple>,
     _depth: std::marker::PhantomData<fn() -> D>,
 }
 
 impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
-    fn new(dest: Dest<'a>, width: usize, ds: &'a DrawState, blend: B) -> Self {
+    fn new(dest: Dest<'a>, width: usize, ds: &'a DrawState, blend: B, mode: GLenum) -> Self {
         let target = Target {
             blend,
             color_mask: ds.color_mask,
             depth_write: ds.depth_write,
+            polygon_stipple: ds.polygon_stipple,
         };
         Drawer {
             dest,
             width,
             ds,
             target,
+            mode,
+            stipple: ds
+                .line_stipple
+                .map(|(factor, pattern)| LineStipple::new(factor, pattern, ds.line_smooth)),
             _depth: std::marker::PhantomData,
+        }
+    }
+
+    /// Starts line stipple's pattern again (GL 1.5 section 3.4.2).
+    fn reset_stipple(&mut self) {
+        if let Some(s) = &mut self.stipple {
+            s.reset();
+        }
+    }
+
+    /// A point, smooth or not (the polygon stipple does not apply to points).
+    fn point(&mut self, w: &WinVertex) {
+        let ds = self.ds;
+        if let Dest::Whole(fb) = &mut self.dest {
+            if ds.point_smooth {
+                let target = Target {
+                    polygon_stipple: None,
+                    ..self.target
+                };
+                smooth::draw_aa_point::<D, B>(
+                    fb,
+                    &target,
+                    ds.rect,
+                    w,
+                    ds.point_size,
+                    ds.perspective,
+                );
+            } else {
+                draw_point::<D, B>(fb, &self.target, ds.rect, w, ds.point_size);
+            }
+        }
+    }
+
+    /// A line in window coordinates, cut by the line stipple when it is on, each piece
+    /// smooth or not.
+    fn window_line(&mut self, a: &WinVertex, b: &WinVertex, flat: Option<[f32; 4]>) {
+        match self.stipple.take() {
+            Some(mut s) => {
+                s.segments(a, b, |p, q| self.raster_line(p, q, flat));
+                self.stipple = Some(s);
+            }
+            None => self.raster_line(a, b, flat),
+        }
+    }
+
+    fn raster_line(&mut self, a: &WinVertex, b: &WinVertex, flat: Option<[f32; 4]>) {
+        let ds = self.ds;
+        if let Dest::Whole(fb) = &mut self.dest {
+            if ds.line_smooth {
+                let target = Target {
+                    polygon_stipple: None,
+                    ..self.target
+                };
+                smooth::draw_aa_line::<D, B>(
+                    fb,
+                    &target,
+                    ds.rect,
+                    a,
+                    b,
+                    ds.line_width,
+                    ds.perspective,
+                    flat,
+                );
+            } else {
+                draw_line::<D, B>(
+                    fb,
+                    &self.target,
+                    ds.rect,
+                    a,
+                    b,
+                    ds.line_width,
+                    ds.perspective,
+                    flat,
+                );
+            }
         }
     }
 
@@ -367,15 +463,18 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
 
     fn run(&mut self, prims: &Assembled, verts: &[Vertex]) {
         let planes = &self.ds.planes;
-        if let Dest::Whole(fb) = &mut self.dest {
-            for &i in &prims.points {
-                if planes.outcode(&verts[i]) == 0 {
-                    let w = self.ds.window(&verts[i], 0);
-                    draw_point::<D, B>(fb, &self.target, self.ds.rect, &w, self.ds.point_size);
-                }
+        for &i in &prims.points {
+            if planes.outcode(&verts[i]) == 0 {
+                let w = self.ds.window(&verts[i], 0);
+                self.point(&w);
             }
         }
-        for &(a, b, pv) in &prims.lines {
+        for (k, &(a, b, pv)) in prims.lines.iter().enumerate() {
+            // The stipple restarts at each independent line and at the start of a strip
+            // or loop (Mesa's DRAW_PIPE_RESET_STIPPLE).
+            if k == 0 || self.mode == GL_LINES {
+                self.reset_stipple();
+            }
             let flat = (self.ds.shading == Shading::Flat)
                 .then(|| color_of(&verts[pv], 0, self.ds.separate_specular));
             self.line(&verts[a], &verts[b], flat, 0.0);
@@ -387,22 +486,33 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
         } else {
             verts.iter().map(|v| planes.outcode(v)).collect()
         };
-        for t in &prims.tris {
+        for (k, t) in prims.tris.iter().enumerate() {
+            // The stipple of polygon outlines restarts at each triangle, at each quad, or
+            // once for a polygon, as Mesa's primitive decomposition flags them.
+            let restart = match self.mode {
+                GL_QUADS | GL_QUAD_STRIP => k % 2 == 0,
+                GL_POLYGON => k == 0,
+                _ => true,
+            };
             let tri = [&verts[t.v[0]], &verts[t.v[1]], &verts[t.v[2]]];
             let codes = t.v.map(|i| outcodes[i]);
             if codes[0] & codes[1] & codes[2] != 0 {
                 continue;
             }
+            // An edge is drawn in GL_LINE/GL_POINT mode when it is a boundary edge and
+            // the edge flag of the vertex it starts from is set (GL 1.5 section 2.6.2;
+            // Mesa applies the flags to every triangle primitive).
+            let t_edges: [bool; 3] = std::array::from_fn(|i| t.edges[i] && tri[i].edge);
             let provoking = &verts[t.provoking];
             let mask = codes[0] | codes[1] | codes[2];
             if mask == 0 {
-                self.triangle(tri, t.edges, provoking);
+                self.triangle(tri, t_edges, provoking, restart);
                 continue;
             }
             poly.clear();
             poly.extend(tri.iter().map(|v| **v));
             edges.clear();
-            edges.extend_from_slice(&t.edges);
+            edges.extend_from_slice(&t_edges);
             clip_polygon(planes, mask, &mut poly, &mut edges);
             // Mesa's clipper emits the clipped polygon as the fan v(i) v(i+1) v0
             // (`emit_poly` in `draw_pipe_clip.c`, last-vertex convention).
@@ -410,7 +520,8 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                 let fan = [&poly[i], &poly[i + 1], &poly[0]];
                 let n = poly.len();
                 let e = [edges[i], i == n - 2 && edges[n - 1], i == 1 && edges[0]];
-                self.triangle(fan, e, provoking);
+                // The clipper's polygon restarts the stipple at its first triangle.
+                self.triangle(fan, e, provoking, i == 1);
             }
         }
     }
@@ -430,23 +541,12 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
         let mut wb = self.ds.window(&b, 0);
         wa.pos[2] += z_offset;
         wb.pos[2] += z_offset;
-        let persp = self.ds.perspective;
-        if let Dest::Whole(fb) = &mut self.dest {
-            draw_line::<D, B>(
-                fb,
-                &self.target,
-                self.ds.rect,
-                &wa,
-                &wb,
-                self.ds.line_width,
-                persp,
-                flat,
-            );
-        }
+        self.window_line(&wa, &wb, flat);
     }
 
-    /// A triangle inside every clip plane, with boundary-edge flags and the provoking vertex.
-    fn triangle(&mut self, tri: [&Vertex; 3], edges: [bool; 3], provoking: &Vertex) {
+    /// A triangle inside every clip plane, with boundary-edge flags and the provoking
+    /// vertex; `restart` when an outline drawn for it restarts the line stipple.
+    fn triangle(&mut self, tri: [&Vertex; 3], edges: [bool; 3], provoking: &Vertex, restart: bool) {
         let ds = self.ds;
         let win = tri.map(|v| ds.tri_window(v));
         // llvmpipe snaps in its y-down framebuffer frame; mirroring the snapped integer
@@ -523,6 +623,7 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
             FillMode::Fill => {
                 let Some(cov) = cov else { return };
                 if ds.profile == Profile::Fast
+                    && ds.polygon_stipple.is_none()
                     && ds.shading != Shading::Phong
                     && !ds.separate_specular
                 {
@@ -647,8 +748,12 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                 }
             }
             FillMode::Line => {
+                if restart {
+                    self.reset_stipple();
+                }
                 // Mesa's unfilled stage draws the edges v2v0, v0v1, v1v2 in that order,
-                // which decides the colour where two edges share a pixel.
+                // which decides the colour where two edges share a pixel and the
+                // stipple's progress around the outline.
                 for i in [2, 0, 1] {
                     if !edges[i] {
                         continue;
@@ -658,18 +763,7 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                     let mut wb = ds.window(b, color_face);
                     wa.pos[2] = offset_z(wa.pos[2]);
                     wb.pos[2] = offset_z(wb.pos[2]);
-                    if let Dest::Whole(fb) = &mut self.dest {
-                        draw_line::<D, B>(
-                            fb,
-                            &self.target,
-                            ds.rect,
-                            &wa,
-                            &wb,
-                            ds.line_width,
-                            ds.perspective,
-                            flat,
-                        );
-                    }
+                    self.window_line(&wa, &wb, flat);
                 }
             }
             FillMode::Point => {
@@ -682,9 +776,7 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                     if let Some(c) = flat {
                         w.color = c;
                     }
-                    if let Dest::Whole(fb) = &mut self.dest {
-                        draw_point::<D, B>(fb, &self.target, ds.rect, &w, ds.point_size);
-                    }
+                    self.point(&w);
                 }
             }
         }

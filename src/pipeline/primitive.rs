@@ -86,7 +86,7 @@ impl super::DrawState {
     /// polygon stipple), when the draw module does them and needs the pipeline for them.
     pub fn triangles_need_pipeline(&self) -> bool {
         self.unfilled()
-            || self.polygon_stipple
+            || self.polygon_stipple.is_some()
             || (self.draw_offsets() && (self.two_side || self.offset.iter().any(Option::is_some)))
     }
 

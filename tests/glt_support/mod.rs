@@ -51,6 +51,11 @@ impl Answer for u8 {
         (n % 2) as u8
     }
 }
+impl Answer for Option<String> {
+    fn answer(n: usize) -> Self {
+        (!n.is_multiple_of(3)).then(|| format!("s{n} \"q\""))
+    }
+}
 impl Answer for u32 {
     fn answer(n: usize) -> Self {
         [0, 0x0500, 0x0501, 0x0502][n % 4]
@@ -163,7 +168,7 @@ impl Lcg {
 pub fn int_for(r: &mut Lcg, ty: Param) -> i64 {
     match ty {
         Param::Enum => match r.below(3) {
-            0 => ENUM_NAMES[r.below(ENUM_NAMES.len() as u64) as usize].1 as i64,
+            0 => GL1X_ENUMS[r.below(GL1X_ENUMS.len() as u64) as usize].value as i64,
             1 => r.below(1 << 32) as i64,
             _ => r.range(0, 10),
         },
@@ -179,7 +184,8 @@ pub fn int_for(r: &mut Lcg, ty: Param) -> i64 {
         Param::Short => r.range(i16::MIN as i64, i16::MAX as i64),
         Param::Byte => r.range(-128, 127),
         Param::UByte => r.range(0, 255),
-        Param::UInt => r.range(0, u32::MAX as i64),
+        Param::UShort => r.range(0, 65535),
+        Param::UInt => r.below(1 << 32) as i64,
         _ => unreachable!(),
     }
 }
@@ -193,7 +199,7 @@ pub fn elem_value(r: &mut Lcg, e: Elem, exact: bool) -> f64 {
         Elem::I8 => r.range(-128, 127) as f64,
         Elem::U8 | Elem::Bool => r.range(0, 255) as f64,
         Elem::U16 => r.range(0, 65535) as f64,
-        Elem::U32 => r.range(0, u32::MAX as i64) as f64,
+        Elem::U32 => r.below(1 << 32) as f64,
     }
 }
 
@@ -294,9 +300,9 @@ pub fn random_call(r: &mut Lcg, sig: &'static Signature, line: usize, exact: boo
             }),
             p if matches!(p, Param::Enum) && pname_like(sig, i) && r.below(2) == 0 => {
                 // A pname that the function knows, so that arrays get their exact count.
-                let known: Vec<u32> = ENUM_NAMES
+                let known: Vec<u32> = GL1X_ENUMS
                     .iter()
-                    .map(|(_, v)| *v)
+                    .map(|e| e.value)
                     .filter(|v| pname_count(sig.name, *v).is_some())
                     .collect();
                 Arg::Int(known[r.below(known.len() as u64) as usize] as i64)
@@ -317,6 +323,7 @@ pub fn random_call(r: &mut Lcg, sig: &'static Signature, line: usize, exact: boo
         func: sig,
         args,
         line,
+        col: 1,
     }
 }
 

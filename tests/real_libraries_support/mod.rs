@@ -177,6 +177,7 @@ fn run_glut(gl: &mut Recorder<Context>, name: &'static str, args: &[Arg]) {
         func,
         args: args.to_vec(),
         line: 0,
+        col: 0,
     };
     minigl::glt::replay_call(&call, &mut Expand(gl));
 }

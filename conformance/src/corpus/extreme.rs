@@ -1142,6 +1142,13 @@ const FLOAT_CALLS: &[(&str, &str, bool)] = &[
     ("raster", "glPolygonOffset 1 1", false),
     ("raster", "glClearColor 0.2 0.2 0.2 1", false),
     ("raster", "glClearDepth 1", false),
+    ("raster", "glAlphaFunc GL_GREATER 0.5", false),
+    ("raster", "glBlendColor 0.2 0.4 0.6 0.8", false),
+    ("raster", "glPixelStoref GL_PACK_SWAP_BYTES 0", false),
+    ("rect", "glRectf -0.5 -0.5 0.5 0.5", false),
+    ("rect", "glRectd -0.5 -0.5 0.5 0.5", false),
+    ("rect", "glRectfv {-0.5 -0.5} {0.5 0.5}", false),
+    ("rect", "glRectdv {-0.5 -0.5} {0.5 0.5}", false),
 ];
 
 /// The spellings of the three non-finite values.

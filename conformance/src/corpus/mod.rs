@@ -11,6 +11,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 mod arrays;
+mod classic;
 mod extreme;
 mod glu;
 mod glut;
@@ -19,6 +20,7 @@ mod lighting;
 mod lists;
 mod long;
 mod primitives;
+mod programs;
 mod raster;
 mod state;
 
@@ -94,11 +96,19 @@ impl Builder {
         }
     }
 
-    /// Makes the case SHADED (its `about` names the cause).
-    pub fn shaded(mut self) -> Builder {
-        self.class = Class::Shaded;
-        self.header = self.header.replacen("# class: EXACT", "# class: SHADED", 1);
+    /// Changes the comparison class.
+    pub fn class(mut self, class: Class) -> Builder {
+        let old = format!("# class: {}\n", self.class);
+        self.header = self
+            .header
+            .replacen(&old, &format!("# class: {class}\n"), 1);
+        self.class = class;
         self
+    }
+
+    /// Makes the case SHADED (its `about` names the cause).
+    pub fn shaded(self) -> Builder {
+        self.class(Class::Shaded)
     }
 
     /// Records why the case is not EXACT or SHADED (a spec section).
@@ -318,6 +328,8 @@ pub fn generate(seed: u64) -> Vec<GenCase> {
     all.extend(arrays::cases());
     all.extend(lists::cases());
     all.extend(long::cases());
+    all.extend(programs::cases());
+    all.extend(classic::cases());
     all
 }
 

@@ -272,16 +272,7 @@ fn fans(seed: u64) -> Vec<GenCase> {
 // ---------------------------------------------------------------------------------
 // depth/
 
-const DEPTH_FUNCS: [&str; 8] = [
-    "GL_NEVER",
-    "GL_LESS",
-    "GL_EQUAL",
-    "GL_LEQUAL",
-    "GL_GREATER",
-    "GL_NOTEQUAL",
-    "GL_GEQUAL",
-    "GL_ALWAYS",
-];
+use crate::diff::generator::COMPARISONS as DEPTH_FUNCS;
 
 /// Draws the depth scene: slanted quad, the same quad again (ties), a counter-slanted
 /// triangle, and a quad at window depth 0.5 (the clear depth).

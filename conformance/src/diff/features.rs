@@ -67,11 +67,21 @@ pub enum Feature {
     StateBetweenDraws,
     WindowSize,
     Queries,
+    Rect,
+    LineStipple,
+    PolygonStipple,
+    LineSmooth,
+    PointSmooth,
+    AlphaTest,
+    LogicOp,
+    BlendEquation,
+    BlendColor,
+    AttribStack,
 }
 
 impl Feature {
     /// Every feature, in table order.
-    pub const ALL: [Feature; 63] = {
+    pub const ALL: [Feature; 73] = {
         use Feature::*;
         [
             Points,
@@ -137,6 +147,16 @@ impl Feature {
             StateBetweenDraws,
             WindowSize,
             Queries,
+            Rect,
+            LineStipple,
+            PolygonStipple,
+            LineSmooth,
+            PointSmooth,
+            AlphaTest,
+            LogicOp,
+            BlendEquation,
+            BlendColor,
+            AttribStack,
         ]
     };
 
@@ -207,6 +227,16 @@ impl Feature {
             StateBetweenDraws => "state changes between draws",
             WindowSize => "window size other than the default",
             Queries => "queries (glGetError, glGet)",
+            Rect => "glRect",
+            LineStipple => "line stipple",
+            PolygonStipple => "polygon stipple",
+            LineSmooth => "GL_LINE_SMOOTH",
+            PointSmooth => "GL_POINT_SMOOTH",
+            AlphaTest => "alpha test",
+            LogicOp => "logic op",
+            BlendEquation => "blend equation",
+            BlendColor => "blend colour",
+            AttribStack => "attribute stack",
         }
     }
 

@@ -183,6 +183,58 @@ const BLEND_SRC: [&str; 9] = [
     "GL_ONE_MINUS_DST_ALPHA",
     "GL_SRC_ALPHA_SATURATE",
 ];
+/// The constant-colour blend factors (GL 1.4).
+const BLEND_CONSTANT: [&str; 4] = [
+    "GL_CONSTANT_COLOR",
+    "GL_ONE_MINUS_CONSTANT_COLOR",
+    "GL_CONSTANT_ALPHA",
+    "GL_ONE_MINUS_CONSTANT_ALPHA",
+];
+const BLEND_EQUATIONS: [&str; 5] = [
+    "GL_FUNC_ADD",
+    "GL_FUNC_SUBTRACT",
+    "GL_FUNC_REVERSE_SUBTRACT",
+    "GL_MIN",
+    "GL_MAX",
+];
+/// The comparison functions (`glAlphaFunc`, `glDepthFunc`).
+pub(crate) const COMPARISONS: [&str; 8] = [
+    "GL_NEVER",
+    "GL_LESS",
+    "GL_EQUAL",
+    "GL_LEQUAL",
+    "GL_GREATER",
+    "GL_NOTEQUAL",
+    "GL_GEQUAL",
+    "GL_ALWAYS",
+];
+/// The logic ops of `glLogicOp` (GL 1.5 Table 4.5), in value order.
+pub(crate) const LOGIC_OPS: [&str; 16] = [
+    "GL_CLEAR",
+    "GL_AND",
+    "GL_AND_REVERSE",
+    "GL_COPY",
+    "GL_AND_INVERTED",
+    "GL_NOOP",
+    "GL_XOR",
+    "GL_OR",
+    "GL_NOR",
+    "GL_EQUIV",
+    "GL_INVERT",
+    "GL_OR_REVERSE",
+    "GL_COPY_INVERTED",
+    "GL_OR_INVERTED",
+    "GL_NAND",
+    "GL_SET",
+];
+/// A group pushed and the change made to it before the pop.
+const ATTRIB_CHANGES: [(&str, &str); 5] = [
+    ("GL_ENABLE_BIT", "glEnable GL_CULL_FACE"),
+    ("GL_CURRENT_BIT", "glColor4f 1 0 1 0.5"),
+    ("GL_POLYGON_BIT", "glPolygonMode GL_FRONT_AND_BACK GL_LINE"),
+    ("GL_VIEWPORT_BIT|GL_SCISSOR_BIT", "glViewport 0 0 3 3"),
+    ("GL_ALL_ATTRIB_BITS", "glDisable GL_DEPTH_TEST"),
+];
 const BLEND_DST: [&str; 8] = [
     "GL_ZERO",
     "GL_ONE",
@@ -319,6 +371,11 @@ impl Gen {
             Gen::mask_part,
             Gen::blend_part,
             Gen::size_part,
+            Gen::stipple_part,
+            Gen::smooth_part,
+            Gen::alpha_part,
+            Gen::logic_op_part,
+            Gen::attrib_part,
         ]
     }
 
@@ -642,8 +699,86 @@ impl Gen {
         if self.rng.chance(0.15) {
             self.use_(Feature::Blend);
             self.line("glEnable GL_BLEND");
-            let (s, d) = (self.rng.pick(&BLEND_SRC), self.rng.pick(&BLEND_DST));
+            let (s, d) = if self.rng.chance(0.25) {
+                // The constant-colour factors (GL 1.4 / ARB_imaging).
+                self.use_(Feature::BlendColor);
+                let c = self.color4();
+                self.line(format!("glBlendColor {c}"));
+                (
+                    self.rng.pick(&BLEND_CONSTANT),
+                    self.rng.pick(&BLEND_CONSTANT),
+                )
+            } else {
+                (self.rng.pick(&BLEND_SRC), self.rng.pick(&BLEND_DST))
+            };
             self.line(format!("glBlendFunc {s} {d}"));
+            if self.rng.chance(0.3) {
+                self.use_(Feature::BlendEquation);
+                let e = self.rng.pick(&BLEND_EQUATIONS);
+                self.line(format!("glBlendEquation {e}"));
+            }
+        }
+    }
+
+    /// Line and polygon stipple (GL 1.5 sections 3.4.2, 3.5.2).
+    fn stipple_part(&mut self) {
+        if self.rng.chance(0.1) {
+            self.use_(Feature::LineStipple);
+            self.line("glEnable GL_LINE_STIPPLE");
+            let factor = self.rng.int(1, 4);
+            let pattern = self.rng.below(0x1_0000);
+            self.line(format!("glLineStipple {factor} 0x{pattern:04X}"));
+        }
+        if self.rng.chance(0.08) {
+            self.use_(Feature::PolygonStipple);
+            self.line("glEnable GL_POLYGON_STIPPLE");
+            let mask: Vec<String> = (0..128).map(|_| self.rng.below(256).to_string()).collect();
+            self.line(format!("glPolygonStipple {{{}}}", mask.join(" ")));
+        }
+    }
+
+    /// Smooth lines and points (GL 1.5 sections 3.4.3, 3.3.2).
+    fn smooth_part(&mut self) {
+        if self.rng.chance(0.08) {
+            self.use_(Feature::LineSmooth);
+            self.line("glEnable GL_LINE_SMOOTH");
+        }
+        if self.rng.chance(0.08) {
+            self.use_(Feature::PointSmooth);
+            self.line("glEnable GL_POINT_SMOOTH");
+        }
+    }
+
+    /// The alpha test (GL 1.5 section 4.1.4).
+    fn alpha_part(&mut self) {
+        if self.rng.chance(0.1) {
+            self.use_(Feature::AlphaTest);
+            self.line("glEnable GL_ALPHA_TEST");
+            let func = self.rng.pick(&COMPARISONS);
+            let r = self.f(0.0, 1.0);
+            self.line(format!("glAlphaFunc {func} {r}"));
+        }
+    }
+
+    /// The logic op (GL 1.5 section 4.1.10).
+    fn logic_op_part(&mut self) {
+        if self.rng.chance(0.08) {
+            self.use_(Feature::LogicOp);
+            self.line("glEnable GL_COLOR_LOGIC_OP");
+            let op = self.rng.pick(&LOGIC_OPS);
+            self.line(format!("glLogicOp {op}"));
+        }
+    }
+
+    /// A pushed attribute group changed and popped again (GL 1.5 section 6.1.14): the
+    /// draws must see the state from before the push.
+    fn attrib_part(&mut self) {
+        if self.rng.chance(0.1) {
+            self.use_(Feature::AttribStack);
+            let (bits, change) = self.rng.pick(&ATTRIB_CHANGES);
+            self.line(format!("glPushAttrib {bits}"));
+            self.line(change);
+            self.line("glPopAttrib");
         }
     }
 
@@ -882,6 +1017,9 @@ impl Gen {
 
     /// One `glBegin`/`glEnd` with colours, normals and sometimes materials per vertex.
     pub fn draw(&mut self) {
+        if self.rng.chance(0.08) {
+            return self.rect();
+        }
         let (mode, feature) = self.rng.pick(&MODES);
         self.use_(feature);
         let mut n = self.vertex_count(mode);
@@ -935,6 +1073,26 @@ impl Gen {
             self.line(p);
         }
         self.line("glEnd");
+    }
+
+    /// `glRectf` (GL 1.5 section 2.9): a quad at z = 0 in one colour.
+    fn rect(&mut self) {
+        self.use_(Feature::Rect);
+        self.tri_run = 0;
+        let c = self.color_call();
+        self.line(c);
+        if self.lighting {
+            let nrm = self.normal();
+            self.line(nrm);
+        }
+        let r = format!(
+            "glRectf {} {} {} {}",
+            self.f(-1.0, 1.0),
+            self.f(-1.0, 1.0),
+            self.f(-1.0, 1.0),
+            self.f(-1.0, 1.0)
+        );
+        self.line(r);
     }
 
     fn color_call(&mut self) -> String {

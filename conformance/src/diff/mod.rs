@@ -80,6 +80,7 @@ pub fn run(o: &Options) -> Result<report::Tally, String> {
     for r in &results {
         tally.add(r.generated.features, r.failure.is_none());
         let Some(why) = &r.failure else { continue };
+        tally.failed_seeds.push(r.seed);
         outln!(
             "FAIL seed {} ({}x{}): {why}",
             r.seed,

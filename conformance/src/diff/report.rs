@@ -12,6 +12,8 @@ pub struct Tally {
     pub failed: usize,
     /// Per feature (index = `Feature as usize`): streams using it, failing streams using it.
     pub per_feature: Vec<(usize, usize)>,
+    /// The seeds of the failing streams, in order.
+    pub failed_seeds: Vec<u64>,
 }
 
 impl Tally {

@@ -241,7 +241,10 @@ macro_rules! define_c_gl {
     };
 }
 
-/// One wrapper; the functions of `client_memory.rs` are skipped here.
+/// One wrapper; the functions of `client_memory.rs` are skipped here. `glGetString` is
+/// exported by hand ([`crate::strings`]), its result a static C string; `get_string` here
+/// reads that export back as the `Option<String>` of
+/// [`Gl::get_string`](minigl::Gl::get_string) (for [`crate::through_c`]).
 macro_rules! c_gl_entry {
     (vertex_pointer $($x:tt)*) => {};
     (normal_pointer $($x:tt)*) => {};
@@ -258,6 +261,19 @@ macro_rules! c_gl_entry {
     (multi_draw_arrays $($x:tt)*) => {};
     (multi_draw_elements $($x:tt)*) => {};
     (call_lists $($x:tt)*) => {};
+    (get_string $($rest:tt)*) => {
+        /// `glGetString` through the C export, as a Rust string.
+        pub unsafe fn get_string(name: GLenum) -> Option<String> {
+            // SAFETY: the export takes any name and returns null or a static string.
+            let p = unsafe { crate::strings::gl_get_string(name) };
+            if p.is_null() {
+                return None;
+            }
+            // SAFETY: a non-null result is NUL-terminated and lives as long as the library.
+            let s = unsafe { std::ffi::CStr::from_ptr(p.cast()) };
+            Some(s.to_string_lossy().into_owned())
+        }
+    };
     ($method:ident $cname:literal ($($p:ident : $kind:ident $t:tt),*) $(-> $ret:ty)?) => {
             #[doc = concat!("`", $cname, "`, on the current context.")]
             #[export_name = $cname]
@@ -307,6 +323,8 @@ macro_rules! define_address {
         /// The address of the generated wrapper named `name`.
         pub fn address(name: &str) -> Option<*const std::ffi::c_void> {
             Some(match name {
+                // Exported by hand (`crate::strings`).
+                n if n == "glGetString" => return None,
                 $($cname => $method as *const std::ffi::c_void,)*
                 _ => return None,
             })

@@ -29,7 +29,6 @@ macro_rules! warn {
 
 pub mod buffer;
 pub mod client_memory;
-pub mod composite;
 pub mod context;
 pub mod gl_exports;
 pub mod glu;

@@ -253,6 +253,51 @@ fn the_memory_probe_measures_the_framebuffer_in_a_process_of_its_own() {
     );
 }
 
+/// A refused stream reads like a parse error (one `minigl:` prefix, `file:line:col`)
+/// and lists every unmodelled call at once, with a count.
+#[test]
+fn replay_refusals_list_every_unmodelled_call_once_prefixed() {
+    let dir = scratch("refusal");
+    std::fs::write(
+        dir.join("t.glt"),
+        "glClear GL_COLOR_BUFFER_BIT\nglEnable GL_TEXTURE_2D\nglEnable GL_FOG\n",
+    )
+    .unwrap();
+    let r = minigl(&["render", "t.glt", "-o", "t.png"], &dir);
+    assert_eq!(r.status.code(), Some(2));
+    assert_eq!(
+        stderr(&r),
+        "minigl: t.glt: 2 calls are outside the modelled subset:\n  \
+         t.glt:2:1: glEnable(GL_TEXTURE_2D)\n  t.glt:3:1: glEnable(GL_FOG)\n"
+    );
+    std::fs::write(
+        dir.join("u.glt"),
+        "glClear GL_COLOR_BUFFER_BIT\n glTexImage2D 1 2\n",
+    )
+    .unwrap();
+    let r = minigl(&["render", "u.glt", "-o", "u.png"], &dir);
+    assert_eq!(
+        stderr(&r),
+        "minigl: u.glt:2:2: glTexImage2D is outside the modelled subset\n"
+    );
+    // Two unmodelled functions (and an unmodelled capability) are listed together,
+    // each at its file:line:col, under one count.
+    std::fs::write(
+        dir.join("v.glt"),
+        "glClear GL_COLOR_BUFFER_BIT\nglFogf GL_FOG_DENSITY 0.5\nglEnable GL_FOG\n  glTexImage2D 1 2\n",
+    )
+    .unwrap();
+    let r = minigl(&["render", "v.glt", "-o", "v.png"], &dir);
+    assert_eq!(r.status.code(), Some(2));
+    assert_eq!(
+        stderr(&r),
+        "minigl: v.glt: 3 calls are outside the modelled subset:\n  \
+         v.glt:2:1: glFogf\n  v.glt:3:1: glEnable(GL_FOG)\n  v.glt:4:3: glTexImage2D\n"
+    );
+    assert!(!dir.join("v.png").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 /// Writes the pyramid scene and its object file into `dir`.
 fn pyramid_files(dir: &Path) -> PathBuf {
     for f in ["pyramid.scn", "pyramid.des"] {
