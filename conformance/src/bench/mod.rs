@@ -446,7 +446,7 @@ pub fn measure(
                     continue;
                 };
                 ctx.set_threads(t);
-                let mut r = match paired_with.as_mut() {
+                let (ms, paired) = match paired_with.as_mut() {
                     Some(l) => {
                         let pr = time_paired(
                             frames,
@@ -454,19 +454,19 @@ pub fn measure(
                             || draw(w, &data, l),
                             &mut llvm_times,
                         );
-                        let mut r = row("minigl", p.name().to_string(), Some(t), pr.a_ms, &[]);
-                        r.ratio = Some(pr.ratio);
-                        r.ratio_spread = Some(pr.spread);
-                        r
+                        (pr.a_ms, Some(pr))
                     }
-                    None => {
-                        let ms = time_frames(frames, || draw(w, &data, &mut ctx));
-                        row("minigl", p.name().to_string(), Some(t), ms, &[])
-                    }
+                    None => (time_frames(frames, || draw(w, &data, &mut ctx)), None),
                 };
-                let img = ctx.color_buffer().to_vec();
-                r.vs_llvmpipe = llvm_img.as_ref().and_then(|l| diff(&img, l));
-                r.vs_reference = diff(&img, &reference);
+                let mut r = row(
+                    "minigl",
+                    p.name().to_string(),
+                    Some(t),
+                    ms,
+                    ctx.color_buffer(),
+                );
+                r.ratio = paired.map(|pr| pr.ratio);
+                r.ratio_spread = paired.map(|pr| pr.spread);
                 if w == Workload::W3 && p == Profile::Exact && t == 1 {
                     match memory_in_child(w) {
                         Ok(m) => r.memory = Some(m),
