@@ -19,7 +19,7 @@
 use super::fragment::{depth_to_fixed, pack_color, Blend, DepthTest};
 use super::lighting::{normalize, LightSetup};
 use super::setup::{Coverage, Plane};
-use super::stipple::stipple_runs;
+use super::stipple::StippleRuns;
 use crate::framebuffer::Framebuffer;
 
 /// Where a fragment's colour comes from.
@@ -710,17 +710,15 @@ fn fill_small<S: Shader, D: DepthTest, B: Blend>(
         }
         let fy = cov.plane_y(y);
         let zr = RowPlane::new(z, fy);
-        let mut run = |lo: i64, hi: i64| {
+        // A loop, not a closure: a closure would be compiled without the target features
+        // of `fill_triangle_fma`.
+        for (lo, hi) in StippleRuns::new(target.polygon_stipple.as_ref(), y, lo, x - 1) {
             let n = (hi - lo + 1) as usize;
             if let Some((color, depth)) = rows.span(y, lo as usize, n) {
                 scalar_span::<S, D, B>(
                     target, &zr, z_const, shader, c_uniform, lo, fy, depth, color,
                 );
             }
-        };
-        match &target.polygon_stipple {
-            None => run(lo, x - 1),
-            Some(rows) => stipple_runs(rows, y, lo, x - 1, run),
         }
     }
 }
@@ -883,7 +881,9 @@ fn fill_rows<S: Shader, D: DepthTest, B: Blend>(
         }
         let fy = cov.plane_y(y);
         let zr = RowPlane::new(z, fy);
-        let mut run = |lo: i64, hi: i64| {
+        // A loop, not a closure: a closure would be compiled without the target features
+        // of `fill_triangle_fma`.
+        for (lo, hi) in StippleRuns::new(target.polygon_stipple.as_ref(), y, lo, hi) {
             let mut x = lo;
             while x <= hi {
                 let n = ((hi - x + 1) as usize).min(CHUNK);
@@ -901,10 +901,6 @@ fn fill_rows<S: Shader, D: DepthTest, B: Blend>(
                 write_words::<D, B>(target, zs, cs, depth, color);
                 x += n as i64;
             }
-        };
-        match &target.polygon_stipple {
-            None => run(lo, hi),
-            Some(rows) => stipple_runs(rows, y, lo, hi, run),
         }
     }
 }

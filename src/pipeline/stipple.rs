@@ -126,22 +126,60 @@ impl LineStipple {
 /// keeps, within `x0..=x1`, handed to `f` from left to right.
 #[inline]
 pub fn stipple_runs(rows: &[u32; 32], y: i64, x0: i64, x1: i64, mut f: impl FnMut(i64, i64)) {
-    let word = rows[(y & 31) as usize];
-    if word == u32::MAX {
-        return f(x0, x1);
+    for (lo, hi) in StippleRuns::new(Some(rows), y, x0, x1) {
+        f(lo, hi);
     }
-    let mut x = x0;
-    while x <= x1 {
-        let bit = |x: i64| word & (1 << (31 - (x & 31))) != 0;
-        if !bit(x) {
-            x += 1;
-            continue;
+}
+
+/// The runs `lo..=hi` of one row that a polygon stipple keeps, from left to right (the
+/// whole span, once, without a stipple). An iterator rather than a callback, so that the
+/// rasterizer's per-pixel work stays in its own function and is compiled with its target
+/// features (`raster::fill_triangle`).
+pub struct StippleRuns {
+    word: u32,
+    x: i64,
+    x1: i64,
+}
+
+impl StippleRuns {
+    /// The runs of row `y` (GL window coordinates) within `x0..=x1` under stipple `rows`.
+    #[inline(always)]
+    pub fn new(rows: Option<&[u32; 32]>, y: i64, x0: i64, x1: i64) -> StippleRuns {
+        StippleRuns {
+            word: rows.map_or(u32::MAX, |r| r[(y & 31) as usize]),
+            x: x0,
+            x1,
         }
-        let start = x;
-        while x <= x1 && bit(x) {
-            x += 1;
+    }
+
+    #[inline(always)]
+    fn bit(&self, x: i64) -> bool {
+        self.word & (1 << (31 - (x & 31))) != 0
+    }
+}
+
+impl Iterator for StippleRuns {
+    type Item = (i64, i64);
+
+    #[inline(always)]
+    fn next(&mut self) -> Option<(i64, i64)> {
+        if self.word == u32::MAX {
+            // Every pixel kept: the whole span is one run.
+            let run = (self.x <= self.x1).then_some((self.x, self.x1));
+            self.x = self.x1 + 1;
+            return run;
         }
-        f(start, x - 1);
+        while self.x <= self.x1 && !self.bit(self.x) {
+            self.x += 1;
+        }
+        if self.x > self.x1 {
+            return None;
+        }
+        let start = self.x;
+        while self.x <= self.x1 && self.bit(self.x) {
+            self.x += 1;
+        }
+        Some((start, self.x - 1))
     }
 }
 
