@@ -50,6 +50,10 @@ pub struct WinVertex {
 /// and fixed-point corners and edge functions cannot overflow below it.
 const LIMIT: f32 = (1 << 20) as f32;
 
+/// llvmpipe's fixed-point y adjustment of a point under the bottom-edge fill rule (the
+/// state tracker sets that rule for GL's window framebuffers): one 1/256 pixel.
+const BOTTOM_EDGE_ADJUST: i64 = 1;
+
 fn finite(v: &WinVertex) -> bool {
     v.pos.iter().all(|c| c.is_finite() && c.abs() < LIMIT) && v.inv_w.is_finite()
 }
@@ -433,20 +437,24 @@ pub fn draw_point<D: DepthTest, B: Blend>(
     if !finite(v) {
         return;
     }
-    // GL 1.5 section 3.3.1: the width rounds to an integer (at least 1; halves round
-    // down, as llvmpipe rounds the 8-bit fixed-point width); an odd width centres the
-    // square on the pixel containing the point, an even one on the nearest pixel corner.
-    // Width 1 is the pixel (floor(x), floor(y)).
-    let n = ((((size * 256.0).round_ties_even() as i64) + 127) >> 8).max(1);
-    let first = |c: f32| {
+    // GL 1.5 section 3.3.1: the width rounds to an integer (at least 1; as llvmpipe
+    // rounds the 8-bit fixed-point width); an odd width centres the square on the pixel
+    // containing the point, an even one on the nearest pixel corner. llvmpipe decides
+    // "containing" on the position snapped to 1/256 pixel in its y-down frame, with the
+    // bottom-edge rule's one-unit adjustment of y (`try_setup_point`, legacy points), so
+    // a point within 1/512 of a pixel edge lands in the next pixel; minigl does the same.
+    let n = ((snap(size) + FIXED_ONE / 2 - 1) >> SUBPIXEL_BITS).max(1);
+    let first = |fixed: i64| {
         if n % 2 == 1 {
-            c.floor() as i64 - (n - 1) / 2
+            (fixed >> SUBPIXEL_BITS) - (n - 1) / 2
         } else {
-            (c + 0.5).floor() as i64 - n / 2
+            ((fixed + FIXED_ONE / 2) >> SUBPIXEL_BITS) - n / 2
         }
     };
-    let x0 = first(v.pos[0]);
-    let y0 = first(v.pos[1]);
+    let x0 = first(snap(v.line_pos[0]));
+    // First row from the top, then the square's lowest row counted up from the bottom.
+    let top = first(snap(v.line_pos[1]) - BOTTOM_EDGE_ADJUST);
+    let y0 = fb.height as i64 - top - n;
     let width_px = fb.width as usize;
     for y in y0.max(rect[1])..(y0 + n).min(rect[3]) {
         for x in x0.max(rect[0])..(x0 + n).min(rect[2]) {

@@ -40,6 +40,8 @@ pub const HAND_WRITTEN: &[&str] = &[
     "diff/spot-zero-shininess-specular",
     "diff/quads-color3ub-widens-format",
     "diff/quads-flat-colour-before-begin",
+    "diff/point-snapped-to-subpixel",
+    "diff/point-mode-frustum-snapped",
 ];
 
 /// One generated stream.
