@@ -22,7 +22,6 @@ const KNOWN_DIFFERENCES: &[(u64, &str)] = &[
     (160, "a flat quad strip then a smooth polygon with GL_LINE_SMOOTH on: Mesa fills part of the polygon flat"),
     (199, "two-sided lighting with a back diffuse material: a line loop after quads under glFrustum"),
     (223, "two-sided lighting with glFrontFace(GL_CW) and glRectf"),
-    (243, "GL_POINT back polygon mode of scaled quads"),
 ];
 
 #[test]

@@ -337,6 +337,45 @@ fn estimate_pixels(ds: &DrawState, verts: &[Vertex], prims: &Assembled) -> i64 {
     sum
 }
 
+/// The faces (for the polygon mode, and for two-sided colour) of a triangle whose
+/// window positions are `win` and snapped area `area` when Mesa's draw module runs its
+/// pipeline: `None` when it is culled or, filled, has no snapped area.
+///
+/// The determinant is the draw module's, `(v0 - v2) x (v1 - v2)` in single precision
+/// in the y-down frame (negative: counter-clockwise in GL's window coordinates). Its
+/// cull stage calls zero back-facing; its unfilled stage takes the mode of the
+/// clockwise face for zero; its two-side stage uses the back colours only for a strict
+/// sign. A filled triangle then meets llvmpipe's setup, which drops a zero snapped area
+/// and culls by the snapped area's sign.
+fn pipeline_faces(ds: &DrawState, win: &[TriWin; 3], area: i64) -> Option<(usize, usize)> {
+    const FRONT: usize = 0;
+    const BACK: usize = 1;
+    let (ex, ey) = (win[0].pos[0] - win[2].pos[0], win[0].y_down - win[2].y_down);
+    let (fx, fy) = (win[1].pos[0] - win[2].pos[0], win[1].y_down - win[2].y_down);
+    let det = ex * fy - ey * fx;
+    let facing = |ccw: bool| if ccw == ds.front_ccw { FRONT } else { BACK };
+    let cull_face = if det != 0.0 { facing(det < 0.0) } else { BACK };
+    if ds.cull[cull_face] {
+        return None;
+    }
+    // `det >= 0` is the clockwise index (NaN counts as counter-clockwise, as in C).
+    let face = facing(!(det >= 0.0));
+    let color_face = if !ds.two_side {
+        FRONT
+    } else if (det > 0.0 && ds.front_ccw) || (det < 0.0 && !ds.front_ccw) {
+        BACK
+    } else {
+        FRONT
+    };
+    if ds.fill[face] == FillMode::Fill {
+        let front = (area > 0) == ds.front_ccw;
+        if area == 0 || ds.cull[usize::from(!front)] {
+            return None;
+        }
+    }
+    Some((face, color_face))
+}
+
 /// Where a draw writes: the whole framebuffer, or one thread's stripes of rows (filled
 /// triangles only).
 enum Dest<'a> {
@@ -553,16 +592,26 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
         // back to y-up is exact, mirroring the float first is not (setup::snap_y_down).
         let fixed = win.map(|w| (snap(w.pos[0]), snap_y_down(w.y_down, ds.fb_height)));
         let area = fixed_area(&fixed);
-        if area == 0 {
-            return;
-        }
-        let ccw = area > 0;
-        let front = ccw == ds.front_ccw;
-        let face = usize::from(!front);
-        if ds.cull[face] {
-            return;
-        }
-        let color_face = if ds.two_side { face } else { 0 };
+        let (face, color_face) = if ds.draw_offsets() {
+            // The draw module's pipeline decides the face before llvmpipe snaps:
+            // from the float determinant of the window positions (`draw_pipe_cull.c`,
+            // `draw_pipe_unfilled.c`, `draw_pipe_twoside.c`), so a triangle that
+            // snaps to zero area still gets its unfilled mode.
+            let Some(faces) = pipeline_faces(ds, &win, area) else {
+                return;
+            };
+            faces
+        } else {
+            if area == 0 {
+                return;
+            }
+            let front = (area > 0) == ds.front_ccw;
+            let face = usize::from(!front);
+            if ds.cull[face] {
+                return;
+            }
+            (face, if ds.two_side { face } else { 0 })
+        };
         let fill = ds.fill[face];
         let cov = if fill == FillMode::Fill {
             let Some(cov) = coverage(fixed, area, ds.rect, ds.fb_height as i64 - 1) else {
@@ -603,11 +652,6 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
         let order = setup_order(area);
         let stri = order.map(|i| tri[i]);
         let swin = order.map(|i| win[i]);
-        let Some(basis) = PlaneBasis::new(swin.map(|w| [w.pos[0], w.y_down])) else {
-            return;
-        };
-        let mut z = basis.plane(swin.map(|w| w.pos[2]));
-        z.bias = z_bias;
         let emitted = tri;
         let (tri, win) = (stri, swin);
         let offset_z = |z: f32| {
@@ -622,6 +666,11 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
         match fill {
             FillMode::Fill => {
                 let Some(cov) = cov else { return };
+                let Some(basis) = PlaneBasis::new(win.map(|w| [w.pos[0], w.y_down])) else {
+                    return;
+                };
+                let mut z = basis.plane(win.map(|w| w.pos[2]));
+                z.bias = z_bias;
                 if ds.profile == Profile::Fast
                     && ds.polygon_stipple.is_none()
                     && ds.shading != Shading::Phong

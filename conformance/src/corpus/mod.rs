@@ -42,6 +42,7 @@ pub const HAND_WRITTEN: &[&str] = &[
     "diff/quads-flat-colour-before-begin",
     "diff/point-snapped-to-subpixel",
     "diff/point-mode-frustum-snapped",
+    "diff/zero-area-quad-back-points",
 ];
 
 /// One generated stream.
