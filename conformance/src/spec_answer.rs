@@ -17,6 +17,21 @@
 //!   the shininess is a per-vertex attribute, so the rewrite issues the current
 //!   (zero) front shininess again right after each `glBegin`: the value is unchanged,
 //!   and Mesa evaluates the general `LIT` with exponent 0, the spec's answer.
+//! - **A back material in the immediate-mode vertex without its front twin.** GL 1.5
+//!   section 2.14.3: `glMaterial` between `glBegin` and `glEnd` sets the named face's
+//!   parameter for the vertices that follow. Mesa keeps such a value as a vertex
+//!   attribute (outside `glBegin`/`glEnd` too, until its next flush); when the vertex carries `GL_BACK`'s ambient, diffuse or specular but not
+//!   the front face's same parameter, llvmpipe lights back faces with a wrong green and
+//!   blue for it (measured: a back ambient of (0.6, 0.4, 0.3) gives green and blue 255
+//!   where the spec's answer is 216 and 211; with the front twin in the vertex, or set
+//!   as `GL_FRONT_AND_BACK`, the answer is right). Outside `glBegin`/`glEnd` the value
+//!   joins the vertex of the primitives still buffered, and the same wrong colours
+//!   follow unless Mesa's buffer was flushed first (measured: green and blue 87 and 87
+//!   for a back diffuse whose spec answer is 61 and 78). The rewrite issues, inside
+//!   `glBegin`/`glEnd`, the front face's current value of the parameter again just
+//!   before each such call (the front material is unchanged, and Mesa's vertex carries
+//!   both faces), and outside, a `glFlush` before it (GL 1.5 section 5.5: it changes
+//!   nothing drawn).
 
 use minigl::gl::*;
 use minigl::glt::{self, Arg, Call, Stream};
@@ -179,6 +194,11 @@ pub fn for_mesa(stream: &Stream) -> Cow<'_, Stream> {
             _ => {}
         }
     }
+    if stream.calls.iter().any(back_colour_material) {
+        let source = if changed { &out } else { &stream.calls };
+        out = with_front_twins(source);
+        changed = true;
+    }
     if changed {
         Cow::Owned(Stream {
             width: stream.width,
@@ -188,6 +208,94 @@ pub fn for_mesa(stream: &Stream) -> Cow<'_, Stream> {
     } else {
         Cow::Borrowed(stream)
     }
+}
+
+fn is_material(name: &str) -> bool {
+    matches!(
+        name,
+        "glMaterialf" | "glMateriali" | "glMaterialfv" | "glMaterialiv"
+    )
+}
+
+/// The colour parameters a `glMaterial` `pname` names (ambient, diffuse, specular,
+/// emission: 0 to 3).
+fn material_params(pname: i64) -> &'static [usize] {
+    match u32::try_from(pname).unwrap_or(0) {
+        GL_AMBIENT => &[0],
+        GL_DIFFUSE => &[1],
+        GL_SPECULAR => &[2],
+        GL_EMISSION => &[3],
+        GL_AMBIENT_AND_DIFFUSE => &[0, 1],
+        _ => &[],
+    }
+}
+
+/// Whether `c` is a `glMaterial(GL_BACK, …)` of a colour.
+fn back_colour_material(c: &Call) -> bool {
+    is_material(c.func.name)
+        && int(c, 0) == Some(GL_BACK as i64)
+        && int(c, 1).is_some_and(|p| !material_params(p).is_empty())
+}
+
+/// `calls` with a `glMaterialfv(GL_FRONT, p, current)` before every
+/// `glMaterial(GL_BACK, p, …)` inside `glBegin`/`glEnd`, and a `glFlush` before every
+/// one outside (module documentation), outside display lists. The front value is
+/// minigl's current front material (the calls run on a small minigl context alongside;
+/// minigl applies `glMaterial` at once, inside `glBegin`/`glEnd` too). A list's calls
+/// are left alone: the front value when the list runs is not known when it is compiled.
+fn with_front_twins(calls: &[Call]) -> Vec<Call> {
+    let mut out = Vec::with_capacity(calls.len() + 8);
+    let Ok(mut ctx) = minigl::Context::new(1, 1) else {
+        return calls.to_vec();
+    };
+    let mut compiling = false;
+    let mut inside = false;
+    for c in calls {
+        match c.func.name {
+            "glNewList" => compiling = true,
+            "glEndList" => compiling = false,
+            "glBegin" => inside = true,
+            "glEnd" => inside = false,
+            _ if !compiling && !inside && back_colour_material(c) => {
+                if let Some(flush) = glt::signature("glFlush") {
+                    out.push(Call {
+                        func: flush,
+                        args: vec![],
+                        line: c.line,
+                        col: c.col,
+                    });
+                }
+            }
+            _ if !compiling && back_colour_material(c) => {
+                let m = ctx.state().lighting.material[0];
+                let front = [m.ambient, m.diffuse, m.specular, m.emission];
+                for &k in material_params(int(c, 1).unwrap_or(0)) {
+                    if let Some(twin) = front_material(k, front[k], c.line, c.col) {
+                        out.push(twin);
+                    }
+                }
+            }
+            _ => {}
+        }
+        minigl::glt::replay_call(c, &mut ctx);
+        out.push(c.clone());
+    }
+    out
+}
+
+/// `glMaterialfv GL_FRONT <param k> v`.
+fn front_material(k: usize, v: [f32; 4], line: usize, col: usize) -> Option<Call> {
+    let pname = [GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION][k];
+    Some(Call {
+        func: glt::signature("glMaterialfv")?,
+        args: vec![
+            Arg::Int(GL_FRONT as i64),
+            Arg::Int(pname as i64),
+            Arg::Array(v.iter().map(|x| f64::from(*x)).collect()),
+        ],
+        line,
+        col,
+    })
 }
 
 #[cfg(test)]
@@ -220,6 +328,51 @@ mod tests {
     }
 
     #[test]
+    fn a_back_material_gets_its_front_twin_inside_begin_and_a_flush_outside() {
+        let text = "glMaterialfv GL_FRONT GL_DIFFUSE 0.5 0.25 0.125 1\n\
+                    glBegin GL_TRIANGLES\n\
+                    glMaterialfv GL_BACK GL_AMBIENT_AND_DIFFUSE 0.6 0.4 0.3 0\n\
+                    glVertex2f 0 0\nglEnd\n\
+                    glMaterialfv GL_BACK GL_SPECULAR 1 1 1 1\n\
+                    glNewList 1 GL_COMPILE\nglMaterialfv GL_BACK GL_AMBIENT 1 1 1 1\nglEndList\n";
+        let s = glt::parse(text, "t").unwrap();
+        let r = for_mesa(&s);
+        assert_eq!(
+            names(&r),
+            [
+                "glMaterialfv",
+                "glBegin",
+                "glMaterialfv",
+                "glMaterialfv",
+                "glMaterialfv",
+                "glVertex2f",
+                "glEnd",
+                "glFlush",
+                "glMaterialfv",
+                "glNewList",
+                "glMaterialfv",
+                "glEndList"
+            ]
+        );
+        // The twins carry the front face's current values: the default ambient and the
+        // diffuse set before glBegin.
+        let args = |i: usize| r.calls[i].args.clone();
+        assert_eq!(args(2)[0], Arg::Int(GL_FRONT as i64));
+        assert_eq!(args(2)[1], Arg::Int(GL_AMBIENT as i64));
+        assert_eq!(
+            args(2)[2],
+            Arg::Array(
+                vec![0.2f32, 0.2, 0.2, 1.0]
+                    .iter()
+                    .map(|v| f64::from(*v))
+                    .collect()
+            )
+        );
+        assert_eq!(args(3)[1], Arg::Int(GL_DIFFUSE as i64));
+        assert_eq!(args(3)[2], Arg::Array(vec![0.5, 0.25, 0.125, 1.0]));
+    }
+
+    #[test]
     fn no_rewrite_without_the_departure() {
         for text in [
             // Shininess not zero.
@@ -238,6 +391,10 @@ mod tests {
             // Set only inside a display list being compiled.
             "glEnable GL_LIGHTING\nglEnable GL_LIGHT0\nglNewList 1 GL_COMPILE\n\
              glLightf GL_LIGHT0 GL_SPOT_CUTOFF 30\nglEndList\nglBegin GL_POINTS\nglEnd\n",
+            // Front and both-face materials, and a back shininess, inside glBegin.
+            "glBegin GL_POINTS\nglMaterialfv GL_FRONT GL_AMBIENT 1 1 1 1\n\
+             glMaterialfv GL_FRONT_AND_BACK GL_DIFFUSE 1 1 1 1\n\
+             glMaterialf GL_BACK GL_SHININESS 3\nglEnd\n",
         ] {
             let s = glt::parse(text, "t").unwrap();
             assert!(matches!(for_mesa(&s), Cow::Borrowed(_)), "{text}");

@@ -43,6 +43,8 @@ pub const HAND_WRITTEN: &[&str] = &[
     "diff/point-snapped-to-subpixel",
     "diff/point-mode-frustum-snapped",
     "diff/zero-area-quad-back-points",
+    "diff/back-material-inside-begin-twoside",
+    "diff/back-material-after-end-twoside",
 ];
 
 /// One generated stream.
