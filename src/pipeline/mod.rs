@@ -359,7 +359,8 @@ fn pipeline_faces(ds: &DrawState, win: &[TriWin; 3], area: i64) -> Option<(usize
         return None;
     }
     // `det >= 0` is the clockwise index (NaN counts as counter-clockwise, as in C).
-    let face = facing(!(det >= 0.0));
+    let clockwise = det >= 0.0;
+    let face = facing(!clockwise);
     let color_face = if !ds.two_side {
         FRONT
     } else if (det > 0.0 && ds.front_ccw) || (det < 0.0 && !ds.front_ccw) {
