@@ -362,7 +362,7 @@ mod tests {
         assert_eq!(
             args(2)[2],
             Arg::Array(
-                vec![0.2f32, 0.2, 0.2, 1.0]
+                [0.2f32, 0.2, 0.2, 1.0]
                     .iter()
                     .map(|v| f64::from(*v))
                     .collect()
