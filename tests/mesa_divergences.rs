@@ -46,7 +46,7 @@ fn back_colour_material_tracks_each_vertex() {
         gl.vertex2f(x, y);
     }
     gl.end();
-    let px = |x: usize| {
+    let mut px = |x: usize| {
         let i = (16 * 32 + x) * 4;
         gl.color_buffer()[i..i + 3].to_vec()
     };

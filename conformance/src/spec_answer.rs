@@ -32,6 +32,18 @@
 //!   before each such call (the front material is unchanged, and Mesa's vertex carries
 //!   both faces), and outside, a `glFlush` before it (GL 1.5 section 5.5: it changes
 //!   nothing drawn).
+//! - **A line loop cut twice with no vertex between.** GL 1.5 section 2.6.1: a line
+//!   loop joins every vertex to the next and the last to the first. Mesa cuts an
+//!   immediate-mode primitive where its vertex format grows (the first `glColor`,
+//!   `glNormal` or `glMaterial` of a batch, a `glVertex4` after `glVertex3`); a loop cut
+//!   carries its first and last vertices on, but a second cut before the next vertex
+//!   carries only the first (`vbo_copy_vertices` of the loop's later section), so the
+//!   loop loses the segment from its last vertex before the cuts (measured: a loop of
+//!   four vertices with `glColor3ub` and `glNormal3f` before the fourth draws three
+//!   segments). The rewrite sets the current colour and normal again right after each
+//!   `glBegin(GL_LINE_LOOP)` (unchanged values, so the format holds them from the start)
+//!   and issues the loop's vertices as `glVertex4f` with w = 1 (GL 1.5 section 2.7), so
+//!   the format never grows inside the loop.
 
 use minigl::gl::*;
 use minigl::glt::{self, Arg, Call, Stream};
@@ -194,6 +206,15 @@ pub fn for_mesa(stream: &Stream) -> Cow<'_, Stream> {
             _ => {}
         }
     }
+    if stream
+        .calls
+        .iter()
+        .any(|c| c.func.name == "glBegin" && int(c, 0) == Some(GL_LINE_LOOP as i64))
+    {
+        let source = if changed { &out } else { &stream.calls };
+        out = loops_without_cuts(source);
+        changed = true;
+    }
     if stream.calls.iter().any(back_colour_material) {
         let source = if changed { &out } else { &stream.calls };
         out = with_front_twins(source);
@@ -278,6 +299,88 @@ fn with_front_twins(calls: &[Call]) -> Vec<Call> {
             _ => {}
         }
         minigl::glt::replay_call(c, &mut ctx);
+        out.push(c.clone());
+    }
+    out
+}
+
+/// `calls` with every `glBegin(GL_LINE_LOOP)` followed by the current colour and normal
+/// again, and the loop's two- and three-component vertices as `glVertex4f` (module
+/// documentation). The current values are minigl's (the calls run on a small minigl
+/// context alongside). Calls inside display lists are left alone.
+fn loops_without_cuts(calls: &[Call]) -> Vec<Call> {
+    let mut out = Vec::with_capacity(calls.len() + 8);
+    let Ok(mut ctx) = minigl::Context::new(1, 1) else {
+        return calls.to_vec();
+    };
+    let mut compiling = false;
+    let mut in_loop = false;
+    let call = |name: &str, args: Vec<Arg>, c: &Call| -> Option<Call> {
+        Some(Call {
+            func: glt::signature(name)?,
+            args,
+            line: c.line,
+            col: c.col,
+        })
+    };
+    for c in calls {
+        minigl::glt::replay_call(c, &mut ctx);
+        match c.func.name {
+            "glNewList" => compiling = true,
+            "glEndList" => compiling = false,
+            "glBegin" if !compiling && int(c, 0) == Some(GL_LINE_LOOP as i64) => {
+                in_loop = true;
+                out.push(c.clone());
+                let st = ctx.state();
+                let color = st.color.iter().map(|v| Arg::Float(f64::from(*v))).collect();
+                let normal = st
+                    .normal
+                    .iter()
+                    .map(|v| Arg::Float(f64::from(*v)))
+                    .collect();
+                out.extend(call("glColor4f", color, c));
+                out.extend(call("glNormal3f", normal, c));
+                continue;
+            }
+            "glEnd" => in_loop = false,
+            name if in_loop
+                && matches!(
+                    name,
+                    "glVertex2f"
+                        | "glVertex3f"
+                        | "glVertex2d"
+                        | "glVertex3d"
+                        | "glVertex2i"
+                        | "glVertex3i"
+                        | "glVertex2s"
+                        | "glVertex3s"
+                ) =>
+            {
+                let mut xyz = [0.0f64, 0.0, 0.0];
+                let mut ok = true;
+                for (k, v) in xyz.iter_mut().enumerate().take(c.args.len().min(3)) {
+                    match c.args.get(k) {
+                        Some(Arg::Float(f)) => *v = *f,
+                        Some(Arg::Int(i)) => *v = *i as f64,
+                        _ => ok = false,
+                    }
+                }
+                // The value each component has as a GLfloat (a double rounds once).
+                let f = |v: f64| Arg::Float(f64::from(v as f32));
+                if let (true, Some(v4)) = (
+                    ok,
+                    call(
+                        "glVertex4f",
+                        vec![f(xyz[0]), f(xyz[1]), f(xyz[2]), Arg::Float(1.0)],
+                        c,
+                    ),
+                ) {
+                    out.push(v4);
+                    continue;
+                }
+            }
+            _ => {}
+        }
         out.push(c.clone());
     }
     out
@@ -370,6 +473,37 @@ mod tests {
         );
         assert_eq!(args(3)[1], Arg::Int(GL_DIFFUSE as i64));
         assert_eq!(args(3)[2], Arg::Array(vec![0.5, 0.25, 0.125, 1.0]));
+    }
+
+    #[test]
+    fn a_line_loop_gets_its_attributes_first_and_four_component_vertices() {
+        let text = "glColor3f 0.5 0.25 1\nglBegin GL_LINE_LOOP\nglVertex2f 1 2\n\
+                    glColor3ub 255 0 0\nglNormal3f 0 1 0\nglVertex3i 3 4 5\nglEnd\n\
+                    glBegin GL_LINE_STRIP\nglVertex2f 1 2\nglEnd\n";
+        let s = glt::parse(text, "t").unwrap();
+        let r = for_mesa(&s);
+        assert_eq!(
+            names(&r),
+            [
+                "glColor3f",
+                "glBegin",
+                "glColor4f",
+                "glNormal3f",
+                "glVertex4f",
+                "glColor3ub",
+                "glNormal3f",
+                "glVertex4f",
+                "glEnd",
+                "glBegin",
+                "glVertex2f",
+                "glEnd"
+            ]
+        );
+        let f = |v: &[f64]| v.iter().map(|x| Arg::Float(*x)).collect::<Vec<_>>();
+        assert_eq!(r.calls[2].args, f(&[0.5, 0.25, 1.0, 1.0]));
+        assert_eq!(r.calls[3].args, f(&[0.0, 0.0, 1.0]));
+        assert_eq!(r.calls[4].args, f(&[1.0, 2.0, 0.0, 1.0]));
+        assert_eq!(r.calls[7].args, f(&[3.0, 4.0, 5.0, 1.0]));
     }
 
     #[test]

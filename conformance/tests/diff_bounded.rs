@@ -16,7 +16,6 @@ const SEED: u64 = 1;
 /// list, and its shrunk stream becomes a corpus case). Changing the generator changes
 /// the streams: the list is then measured again.
 const KNOWN_DIFFERENCES: &[(u64, &str)] = &[
-    (13, "two glBegin(GL_QUADS) in a row, the second clipped: Mesa draws both as one draw (vbo_merge_draws), so both take the pipeline's split; minigl draws each glBegin alone"),
     (155, "colour material of the specular with separate specular colour on lines"),
     (160, "a flat quad strip then a smooth polygon with GL_LINE_SMOOTH on: Mesa fills part of the polygon flat"),
     (223, "two-sided lighting with glFrontFace(GL_CW) and glRectf"),

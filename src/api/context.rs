@@ -154,6 +154,10 @@ pub struct Context {
     pub(crate) begin_mode: Option<GLenum>,
     /// The open primitive's current piece (see [`super::immediate`]).
     pub(crate) vertices: Vec<Vertex>,
+    /// Ended primitives Mesa's buffer still holds as one draw, which the next
+    /// `glBegin`/`glEnd` of the same mode may extend (`vbo_merge_draws`); drawn before
+    /// anything that needs pixels or changes state.
+    pub(crate) pending: Option<PendingDraw>,
     /// Where Mesa's immediate-mode buffer cuts long primitives.
     pub(crate) imm: Immediate,
     /// Vertex arrays and the client attribute stack.
@@ -182,6 +186,19 @@ pub struct Context {
     pub(crate) has_depth: bool,
 }
 
+/// Ended primitives drawn as one draw ([`Context::pending`]).
+#[derive(Clone, Debug)]
+pub(crate) struct PendingDraw {
+    /// The mode after Mesa's conversion of short strips and fans.
+    pub(crate) mode: GLenum,
+    pub(crate) verts: Vec<Vertex>,
+}
+
+/// Whether a later `glBegin`/`glEnd` can extend a draw of `mode` (`vbo_merge_draws`).
+fn mergeable(mode: GLenum) -> bool {
+    matches!(mode, GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS)
+}
+
 impl Context {
     /// A context with a `width` × `height` framebuffer, all zero colour and depth 1.0,
     /// and GL's initial state (viewport and scissor box the whole window).
@@ -198,6 +215,7 @@ impl Context {
             error: GL_NO_ERROR,
             begin_mode: None,
             vertices: Vec::new(),
+            pending: None,
             imm: Immediate::default(),
             client: ClientState::default(),
             lists: DisplayLists::default(),
@@ -262,18 +280,24 @@ impl Context {
         self.fb.height
     }
 
-    /// The colour buffer, RGBA8, bottom row first (the order `glReadPixels` returns).
-    pub fn color_buffer(&self) -> &[u8] {
+    /// The colour buffer, RGBA8, bottom row first (the order `glReadPixels` returns),
+    /// with every primitive ended so far drawn.
+    pub fn color_buffer(&mut self) -> &[u8] {
+        self.draw_pending();
         &self.fb.color
     }
 
-    /// The depth buffer, 24-bit values, bottom row first.
-    pub fn depth_buffer(&self) -> &[u32] {
+    /// The depth buffer, 24-bit values, bottom row first, with every primitive ended so
+    /// far drawn.
+    pub fn depth_buffer(&mut self) -> &[u32] {
+        self.draw_pending();
         &self.fb.depth
     }
 
-    /// The colour buffer as an image, top row first (as a PNG shows it).
-    pub fn to_image(&self) -> image::RgbaImage {
+    /// The colour buffer as an image, top row first (as a PNG shows it), with every
+    /// primitive ended so far drawn.
+    pub fn to_image(&mut self) -> image::RgbaImage {
+        self.draw_pending();
         let (w, h) = (self.fb.width, self.fb.height);
         let row = w as usize * 4;
         let mut top_down = Vec::with_capacity(self.fb.color.len());
@@ -376,28 +400,52 @@ impl Context {
     }
 
     pub(crate) fn end_impl(&mut self) {
-        let Some(mode) = self.begin_mode.take() else {
+        let Some(_) = self.begin_mode.take() else {
             self.set_error(GL_INVALID_OPERATION);
             return;
         };
-        let loop_tail = self.imm.end();
+        let line_stipple = self.state.stipple.line_enabled;
+        let end = self.imm.end(line_stipple);
         let mut verts = std::mem::take(&mut self.vertices);
-        if loop_tail {
+        if end.loop_tail {
             // The last piece of a cut line loop: a strip from the piece's second vertex
             // back to the loop's first (vbo_exec_End).
             if let Some(&first) = verts.first() {
                 verts.push(first);
             }
             self.draw_piece(GL_LINE_STRIP, &verts[1.min(verts.len())..]);
+        } else if end.merged && self.pending.is_some() {
+            if let Some(p) = self.pending.as_mut() {
+                p.verts.extend_from_slice(&verts);
+            }
         } else {
-            self.draw_piece(mode, &verts);
+            self.draw_pending();
+            self.pending = Some(PendingDraw {
+                mode: end.mode,
+                verts: verts.clone(),
+            });
+        }
+        if end.drawn || !mergeable(end.mode) {
+            self.draw_pending();
         }
         self.vertices = verts;
         self.vertices.clear();
     }
 
-    /// Draws one piece of a primitive: one draw of the pipeline.
+    /// Draws the ended primitives Mesa's buffer holds as one draw, if any.
+    pub(crate) fn draw_pending(&mut self) {
+        if let Some(p) = self.pending.take() {
+            if !p.verts.is_empty() {
+                let ds = self.draw_state();
+                pipeline::draw(&mut self.fb, &ds, p.mode, &p.verts);
+            }
+        }
+    }
+
+    /// Draws one piece of a primitive: one draw of the pipeline, after the ended
+    /// primitives before it in the buffer.
     fn draw_piece(&mut self, mode: GLenum, verts: &[Vertex]) {
+        self.draw_pending();
         if verts.is_empty() {
             return;
         }

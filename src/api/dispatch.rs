@@ -149,7 +149,8 @@ macro_rules! define_dispatch {
                             }
                         }
                     }
-                    if CLASS.flushes {
+                    if CLASS.flushes && self.begin_mode.is_none() {
+                        self.draw_pending();
                         self.imm.flush();
                     }
                     <Context as Exec>::$method(self $(, $p)*)

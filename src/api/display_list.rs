@@ -173,6 +173,11 @@ impl Context {
             crate::glt::replay_call(call, self);
         }
         self.lists.depth -= 1;
+        // Mesa draws a list's primitives when it runs (`vbo_save_playback_vertex_list`):
+        // they do not join the immediate-mode primitives that follow.
+        if self.lists.depth == 0 && self.begin_mode.is_none() {
+            self.draw_pending();
+        }
     }
 
     /// `glCallLists`: list base + each offset in `lists`, read as `ty`.

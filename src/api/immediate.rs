@@ -274,11 +274,12 @@ impl Immediate {
         self.prims += 1;
     }
 
-    /// `glEnd`: returns true when the primitive was cut and ends as a line loop's last
-    /// piece (drawn as a strip with its first vertex appended).
-    pub fn end(&mut self) -> bool {
+    /// `glEnd` (`vbo_exec_End`, `try_vbo_merge`): how the primitive's last piece joins
+    /// the buffer's list of draws. `line_stipple` is whether line stipple is on (line
+    /// primitives are not merged then).
+    pub fn end(&mut self, line_stipple: bool) -> End {
         let Some((mode, start, begin)) = self.open.take() else {
-            return false;
+            return End::default();
         };
         let mut n = self.count - start;
         if n > 0 {
@@ -297,10 +298,11 @@ impl Immediate {
         } else if (mode == GL_TRIANGLE_STRIP || mode == GL_TRIANGLE_FAN) && n == 3 {
             mode = GL_TRIANGLES;
         }
+        let mut merged = false;
         if let Some((m0, n0)) = self.last_prim {
             let whole = match m0 {
                 GL_POINTS => true,
-                GL_LINES => n0 % 2 == 0,
+                GL_LINES => n0 % 2 == 0 && !line_stipple,
                 GL_TRIANGLES => n0 % 3 == 0,
                 GL_QUADS => n0 % 4 == 0,
                 _ => false,
@@ -308,14 +310,36 @@ impl Immediate {
             if m0 == mode && whole && !loop_tail {
                 self.prims -= 1;
                 n += n0;
+                merged = true;
             }
         }
         self.last_prim = Some((mode, n));
-        if self.prims == MAX_PRIMS {
+        let drawn = self.prims == MAX_PRIMS;
+        if drawn {
             self.flush_buffer();
         }
-        loop_tail
+        End {
+            loop_tail,
+            mode,
+            merged,
+            drawn,
+        }
     }
+}
+
+/// How a primitive's last piece ends ([`Immediate::end`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct End {
+    /// The primitive was cut and ends as a line loop's last piece (drawn as a strip with
+    /// its first vertex appended).
+    pub loop_tail: bool,
+    /// The mode the piece is drawn as after `vbo_try_prim_conversion` (a two-vertex
+    /// line strip as `GL_LINES`, a three-vertex triangle strip or fan as `GL_TRIANGLES`).
+    pub mode: GLenum,
+    /// The piece extends the previous draw of the buffer (`vbo_merge_draws`): one draw.
+    pub merged: bool,
+    /// The buffer was drawn after it (its list of draws is full).
+    pub drawn: bool,
 }
 
 impl Carry {
@@ -394,7 +418,7 @@ mod tests {
                 piece = cut.carry.count(piece);
             }
         }
-        imm.end();
+        imm.end(false);
         out.push(piece);
         out
     }
@@ -447,7 +471,7 @@ mod tests {
             imm.begin(GL_POINTS);
             let (_, full) = imm.vertex(3, 1);
             assert!(!full);
-            imm.end();
+            imm.end(false);
         }
         imm.flush();
         assert_eq!(imm.used, 12_000);

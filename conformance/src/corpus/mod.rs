@@ -45,6 +45,8 @@ pub const HAND_WRITTEN: &[&str] = &[
     "diff/zero-area-quad-back-points",
     "diff/back-material-inside-begin-twoside",
     "diff/back-material-after-end-twoside",
+    "diff/quads-merged-draw-pipeline-split",
+    "diff/line-loop-cut-twice",
 ];
 
 /// One generated stream.
