@@ -17,8 +17,8 @@ const SEED: u64 = 1;
 /// the streams: the list is then measured again.
 const KNOWN_DIFFERENCES: &[(u64, &str)] = &[
     (155, "colour material of the specular with separate specular colour on lines"),
-    (160, "a flat quad strip then a smooth polygon with GL_LINE_SMOOTH on: Mesa fills part of the polygon flat"),
-    (223, "two-sided lighting with glFrontFace(GL_CW) and glRectf"),
+    (160, "a flat quad strip then a smooth polygon with GL_LINE_SMOOTH on (Mesa's draw pipeline with its aaline and flatshade stages): Mesa fills part of the polygon flat"),
+    (223, "two-sided lighting, glFrontFace(GL_CW): glMaterial(GL_FRONT_AND_BACK) then glMaterial(GL_FRONT) of the ambient inside glBegin, then glRectf: llvmpipe lights the back face with a wrong green and blue (its per-vertex back material again; no spec answer yet)"),
 ];
 
 #[test]
