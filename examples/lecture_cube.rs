@@ -156,7 +156,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .unwrap_or_else(|| format!("out/lecture-cube-{variant}.png"));
     let mut rec = minigl::glt::Recorder::new(minigl::Context::new(SIZE, SIZE)?);
     on_draw(&mut rec, shade_model);
-    let (ctx, stream) = rec.finish(SIZE, SIZE);
+    let (mut ctx, stream) = rec.finish(SIZE, SIZE);
     if let Some(parent) = std::path::Path::new(&out).parent() {
         std::fs::create_dir_all(parent)?;
     }

@@ -132,21 +132,21 @@ impl Context {
         self.profile = profile;
     }
 
-    /// Rasterizer threads used for large filled draws (1 by default).
+    /// Rasterizer threads (1 by default: everything on the calling thread).
     pub fn threads(&self) -> usize {
-        self.threads
+        self.fb.threads()
     }
 
     /// Sets the rasterizer threads; 0 means one per available core. The rendered bytes
     /// do not depend on the count.
     pub fn set_threads(&mut self, threads: usize) {
-        self.threads = if threads == 0 {
+        self.fb.set_threads(if threads == 0 {
             std::thread::available_parallelism()
                 .map(|n| n.get())
                 .unwrap_or(1)
         } else {
-            threads.min(64)
-        };
+            threads
+        });
     }
 }
 

@@ -211,9 +211,9 @@ fn the_recorder_writes_arrays_and_lists_that_replay_alike() {
     rec.end_list();
     rec.translatef(0.25, 0.0, 0.0);
     rec.call_lists(1, GL_UNSIGNED_INT, &ClientMemory::from_slice(&[list]));
-    let (direct, recorded) = rec.finish(16, 16);
+    let (mut direct, recorded) = rec.finish(16, 16);
     let text = write(&recorded);
-    let (replayed, _) = replay_minigl(&stream(&text)).unwrap();
+    let (mut replayed, _) = replay_minigl(&stream(&text)).unwrap();
     assert_eq!(direct.color_buffer(), replayed.color_buffer(), "{text}");
     assert!(
         text.contains("glVertexPointer 2 GL_SHORT 0 {-1 -1 1 -1 0 1}"),

@@ -21,7 +21,7 @@ fn tri(gl: &mut Context, p: [[f32; 3]; 3]) {
     gl.end();
 }
 
-fn covered(gl: &Context) -> usize {
+fn covered(gl: &mut Context) -> usize {
     gl.color_buffer()
         .chunks(4)
         .filter(|p| *p != [51, 51, 51, 255])
@@ -44,14 +44,14 @@ fn a_vertex_at_3e38_is_clipped_like_a_far_one() {
             [-0.3, 1e7, 0.0]
         };
         tri(&mut near, [[-0.5, -0.9, 0.0], [-0.1, -0.9, 0.0], reference]);
-        assert!(covered(&far) > 100, "apex {apex:?} draws");
+        assert!(covered(&mut far) > 100, "apex {apex:?} draws");
         assert_eq!(far.color_buffer(), near.color_buffer(), "apex {apex:?}");
     }
     // The apex 3e38 beyond the far plane leaves a sliver 3e-39 high: nothing.
     for z in [3e38f32, -3e38] {
         let mut gl = ctx();
         tri(&mut gl, [[0.2, 0.1, 0.0], [0.9, 0.1, 0.0], [0.6, 0.9, z]]);
-        assert_eq!(covered(&gl), 0, "z {z}");
+        assert_eq!(covered(&mut gl), 0, "z {z}");
     }
 }
 
@@ -75,7 +75,7 @@ fn subnormal_coordinates_are_kept() {
         &mut plain,
         [[-0.9, -0.9, 0.0], [0.5, -0.8, 0.0], [-0.2, 0.7, 0.0]],
     );
-    assert!(covered(&tiny) > 1000);
+    assert!(covered(&mut tiny) > 1000);
     assert_eq!(tiny.color_buffer(), plain.color_buffer());
 }
 
@@ -117,7 +117,7 @@ fn far_window_coordinates_do_not_overflow() {
             ],
         );
     }
-    assert_eq!(covered(&gl), 0);
+    assert_eq!(covered(&mut gl), 0);
     for far in [1e6f32, 1e9, 1e20] {
         let mut gl = window();
         tri(
@@ -158,8 +158,9 @@ fn huge_viewports_scale_exactly() {
         gl.vertex2f(-s, s);
         gl.end();
         // The window centre (offset + size/2 = 32) ± 8 pixels: a 16×16 square.
-        assert_eq!(covered(&gl), 16 * 16, "viewport {size}");
-        let px = |x: usize, y: usize| &gl.color_buffer()[(y * 64 + x) * 4..][..4];
+        assert_eq!(covered(&mut gl), 16 * 16, "viewport {size}");
+        let buf = gl.color_buffer().to_vec();
+        let px = |x: usize, y: usize| &buf[(y * 64 + x) * 4..][..4];
         assert_ne!(px(24, 24), [51, 51, 51, 255]);
         assert_eq!(px(23, 24), [51, 51, 51, 255]);
         assert_ne!(px(39, 39), [51, 51, 51, 255]);

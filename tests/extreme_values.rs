@@ -20,7 +20,7 @@ fn ctx() -> Context {
     gl
 }
 
-fn untouched(gl: &Context) -> bool {
+fn untouched(gl: &mut Context) -> bool {
     gl.color_buffer().chunks(4).all(|p| p == [51, 51, 51, 255])
 }
 
@@ -88,7 +88,7 @@ fn a_primitive_with_a_non_finite_vertex_coordinate_draws_nothing() {
                         );
                     } else {
                         assert!(
-                            untouched(&gl),
+                            untouched(&mut gl),
                             "mode {mode:#x} vertex {vertex} coordinate {coord} = {bad}"
                         );
                     }
@@ -208,7 +208,7 @@ fn a_non_finite_matrix_draws_nothing() {
                 // An infinite y scale: y = ±Inf, clipped away except where y = 0 ⋅ Inf.
                 continue;
             }
-            assert!(untouched(&gl), "call {call} with {bad}");
+            assert!(untouched(&mut gl), "call {call} with {bad}");
         }
     }
 }
@@ -230,7 +230,7 @@ fn viewport_positions_are_not_clamped() {
         gl.vertex2f(0.0, 1.0);
         gl.end();
         assert_eq!(gl.get_error(), GL_NO_ERROR);
-        assert!(untouched(&gl), "viewport at {x}, {y} is off the window");
+        assert!(untouched(&mut gl), "viewport at {x}, {y} is off the window");
     }
     // Sizes are clamped to GL_MAX_VIEWPORT_DIMS as in every GL version.
     gl.viewport(0, 0, i32::MAX, i32::MAX);

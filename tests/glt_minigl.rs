@@ -21,10 +21,11 @@ fn lecture_cube_streams_render() {
             env!("CARGO_MANIFEST_DIR")
         ))
         .unwrap();
-        let (ctx, lines) = replay_minigl(&s).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let (mut ctx, lines) = replay_minigl(&s).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert!(lines.is_empty());
         assert_eq!((ctx.width(), ctx.height()), (256, 256));
-        let px = |x: usize, y: usize| &ctx.color_buffer()[(y * 256 + x) * 4..][..4];
+        let buf = ctx.color_buffer().to_vec();
+        let px = |x: usize, y: usize| &buf[(y * 256 + x) * 4..][..4];
         // Cleared to white; the lit green cube covers the centre.
         assert_eq!(px(0, 0), &[255, 255, 255, 255]);
         let c = px(128, 128);
@@ -125,7 +126,7 @@ fn refused_size_is_an_error() {
 
 #[test]
 fn read_pixels_prints_the_colour_buffer() {
-    let (ctx, lines) = run(
+    let (mut ctx, lines) = run(
         "@size 2 2\nglClearColor 1 0.5 0 1\nglClear GL_COLOR_BUFFER_BIT\nglReadPixels 0 0 2 2 GL_RGBA GL_UNSIGNED_BYTE",
     )
     .unwrap();
@@ -231,13 +232,13 @@ fn recorded_program_replays_to_identical_image_and_queries() {
     let mut rec = Recorder::new(Context::new(40, 32).unwrap());
     let answers = scene(&mut rec);
     let stream = rec.stream(40, 32);
-    let live = rec.into_inner();
+    let mut live = rec.into_inner();
     assert!(live.unmodelled().is_none());
 
     let text = write(&stream);
     let parsed = parse(&text, "scene.glt").unwrap_or_else(|e| panic!("{e}\n{text}"));
     assert_eq!(parsed, stream);
-    let (ctx, lines) = replay_minigl(&parsed).unwrap();
+    let (mut ctx, lines) = replay_minigl(&parsed).unwrap();
     assert_eq!(ctx.color_buffer(), live.color_buffer());
     assert_ne!(ctx.color_buffer().iter().filter(|&&b| b != 0).count(), 0);
 

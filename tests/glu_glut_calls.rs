@@ -53,7 +53,7 @@ fn methods_functions_recording_and_replay_agree() {
 
     let mut rec = Recorder::new(Context::new(64, 64).unwrap());
     through_methods(&mut rec);
-    let (ctx, stream) = rec.finish(64, 64);
+    let (mut ctx, stream) = rec.finish(64, 64);
     assert_eq!(ctx.color_buffer(), direct.color_buffer());
 
     // Recorded as the GLU and GLUT calls themselves.
@@ -72,7 +72,7 @@ fn methods_functions_recording_and_replay_agree() {
     assert!(!text.contains("glVertexPointer") && !text.contains("glBegin"));
 
     // The written stream replays to the same picture and names quadric 1.
-    let (replayed, lines) = replay_minigl(&parse(&text, "r.glt").unwrap()).unwrap();
+    let (mut replayed, lines) = replay_minigl(&parse(&text, "r.glt").unwrap()).unwrap();
     assert_eq!(replayed.color_buffer(), direct.color_buffer());
     assert_eq!(lines, vec!["11: gluNewQuadric -> 1".to_string()]);
 }

@@ -59,7 +59,7 @@ fn check(variant: &str, shade_model: GLenum) {
 
     let mut rec = Recorder::new(Context::new(lecture_cube::SIZE, lecture_cube::SIZE).unwrap());
     lecture_cube::on_draw(&mut rec, shade_model);
-    let (ported, recorded) = rec.finish(lecture_cube::SIZE, lecture_cube::SIZE);
+    let (mut ported, recorded) = rec.finish(lecture_cube::SIZE, lecture_cube::SIZE);
 
     // The same calls with the same arguments, -0 normals included.
     let (want, got) = (canonical(&expected), canonical(&recorded));

@@ -964,7 +964,7 @@ fn recorded_stream_replays_to_the_same_image() {
         let direct = render_to_image(&s, &o).unwrap();
         let mut rec = Recorder::new(Context::new(o.width, o.height).unwrap());
         render(&s, &o, &mut rec).unwrap();
-        let (ctx, stream) = rec.finish(o.width, o.height);
+        let (mut ctx, stream) = rec.finish(o.width, o.height);
         assert_eq!(ctx.to_image(), direct);
         let text = glt::write(&stream);
         let parsed = glt::parse(&text, "multi.glt").unwrap();

@@ -31,7 +31,7 @@ fn counting(gl: &mut Context) {
 }
 
 /// Hit count of every pixel that was hit, by (x, y) in GL window coordinates.
-fn hits(gl: &Context) -> Vec<((u32, u32), u8)> {
+fn hits(gl: &mut Context) -> Vec<((u32, u32), u8)> {
     gl.color_buffer()
         .chunks(4)
         .enumerate()
@@ -40,7 +40,7 @@ fn hits(gl: &Context) -> Vec<((u32, u32), u8)> {
         .collect()
 }
 
-fn pixels(gl: &Context) -> BTreeSet<(u32, u32)> {
+fn pixels(gl: &mut Context) -> BTreeSet<(u32, u32)> {
     hits(gl).into_iter().map(|(p, _)| p).collect()
 }
 
@@ -54,12 +54,12 @@ fn segment(a: (f32, f32), b: (f32, f32), width: f32) -> BTreeSet<(u32, u32)> {
     gl.vertex2f(a.0, a.1);
     gl.vertex2f(b.0, b.1);
     gl.end();
-    let h = hits(&gl);
+    let h = hits(&mut gl);
     assert!(
         h.iter().all(|&(_, n)| n == 1),
         "a segment hits each pixel once: {h:?}"
     );
-    pixels(&gl)
+    pixels(&mut gl)
 }
 
 fn set(
@@ -135,7 +135,7 @@ fn line_loop_at_centres_lights_its_outline_once() {
         gl.vertex2f(x, y);
     }
     gl.end();
-    let h = hits(&gl);
+    let h = hits(&mut gl);
     assert!(h.iter().all(|&(_, n)| n == 1), "{h:?}");
     // Each side lights the pixels from its first corner up to, not including, the next.
     let mut want = set(2..=7, [2]);
@@ -143,7 +143,7 @@ fn line_loop_at_centres_lights_its_outline_once() {
     want.extend(set(3..=8, [8]));
     want.extend(set([2], 3..=8));
     assert_eq!(want.len(), 24);
-    assert_eq!(pixels(&gl), want);
+    assert_eq!(pixels(&mut gl), want);
 }
 
 /// Draws `strip` as a `GL_LINE_STRIP` with the counting colour.
@@ -156,7 +156,7 @@ fn strip_hits(strip: &[(f32, f32)]) -> Vec<((u32, u32), u8)> {
         gl.vertex2f(x, y);
     }
     gl.end();
-    hits(&gl)
+    hits(&mut gl)
 }
 
 #[test]
@@ -294,7 +294,8 @@ fn lines_are_depth_tested_with_their_interpolated_depth() {
     gl.vertex3f(7.5, 0.5, 1.0);
     gl.vertex3f(7.5, 15.5, -1.0);
     gl.end();
-    let px = |x: u32, y: u32| gl.color_buffer()[((y * N + x) * 4) as usize..][..3].to_vec();
+    let buf = gl.color_buffer().to_vec();
+    let px = |x: u32, y: u32| buf[((y * N + x) * 4) as usize..][..3].to_vec();
     assert_eq!(px(7, 4), [0, 255, 0], "near half in front");
     assert_eq!(px(7, 10), [255, 0, 0], "far half behind");
     assert_eq!(px(7, 2), [0, 255, 0]);

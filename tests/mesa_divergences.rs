@@ -46,9 +46,10 @@ fn back_colour_material_tracks_each_vertex() {
         gl.vertex2f(x, y);
     }
     gl.end();
+    let buf = gl.color_buffer().to_vec();
     let px = |x: usize| {
         let i = (16 * 32 + x) * 4;
-        gl.color_buffer()[i..i + 3].to_vec()
+        buf[i..i + 3].to_vec()
     };
     let (left, right) = (px(1), px(30));
     assert!(left[0] > 200 && left[2] < 30, "left {left:?}");

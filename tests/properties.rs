@@ -34,7 +34,7 @@ fn counting_vertex_colour(gl: &mut Context, k: usize) {
     gl.color4ub(1, (k * 37 % 256) as u8, 0, 0);
 }
 
-fn hits(gl: &Context) -> Vec<u8> {
+fn hits(gl: &mut Context) -> Vec<u8> {
     gl.color_buffer().chunks(4).map(|p| p[0]).collect()
 }
 
@@ -74,7 +74,7 @@ proptest! {
             }
         }
         gl.end();
-        let h = hits(&gl);
+        let h = hits(&mut gl);
         let (lo_x, lo_y) = (offset.0, offset.1);
         let (hi_x, hi_y) = (offset.0 + 6.0 * step, offset.1 + 6.0 * step);
         for y in 0..N as usize {
@@ -105,7 +105,7 @@ proptest! {
             gl.vertex2f(cx + r * a.cos(), cy + r * a.sin());
         }
         gl.end();
-        prop_assert!(hits(&gl).iter().all(|&c| c <= 1));
+        prop_assert!(hits(&mut gl).iter().all(|&c| c <= 1));
     }
 
     /// GL 1.5 Appendix A, rule 2: colour, normal and material do not move fragments.

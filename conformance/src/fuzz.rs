@@ -53,7 +53,7 @@ pub fn glt(data: &[u8]) {
     stream.width = stream.width.min(MAX_SIDE);
     stream.height = stream.height.min(MAX_SIDE);
     match glt::replay_minigl(&stream) {
-        Ok((ctx, _queries)) => {
+        Ok((mut ctx, _queries)) => {
             let pixels = (stream.width * stream.height) as usize;
             assert_eq!(ctx.color_buffer().len(), pixels * 4);
         }

@@ -44,7 +44,7 @@ pub fn parse_case(case: &Case) -> Result<Stream, String> {
 
 /// Replays `stream` on a new minigl context.
 pub fn render_minigl(stream: &Stream) -> Result<Rendered, String> {
-    let (ctx, queries) = glt::replay_minigl(stream).map_err(|e| e.to_string())?;
+    let (mut ctx, queries) = glt::replay_minigl(stream).map_err(|e| e.to_string())?;
     Ok(Rendered {
         image: ctx.to_image(),
         queries,

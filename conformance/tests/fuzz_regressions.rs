@@ -19,7 +19,7 @@ use std::path::Path;
 fn replay(text: &str) -> (Vec<String>, Vec<u8>) {
     entry::glt(text.as_bytes());
     let stream = glt::parse(text, "regression.glt").expect("the regression input parses");
-    let (ctx, queries) = glt::replay_minigl(&stream).expect("replays");
+    let (mut ctx, queries) = glt::replay_minigl(&stream).expect("replays");
     (queries, ctx.color_buffer().to_vec())
 }
 

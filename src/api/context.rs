@@ -6,8 +6,9 @@ use super::display_list::DisplayLists;
 use super::immediate::{Cut, Immediate};
 use super::state::State;
 use super::vertex_array::ClientState;
-use crate::framebuffer::{Framebuffer, MAX_VIEWPORT_DIM};
+use crate::framebuffer::MAX_VIEWPORT_DIM;
 use crate::gl::*;
+use crate::pipeline::binned::Binned;
 use crate::pipeline::{self, vertex::Vertex, vertex::VertexSetup};
 
 /// Why a [`Context`] could not be created.
@@ -148,7 +149,9 @@ impl std::error::Error for MemoryError {}
 #[derive(Clone, Debug)]
 pub struct Context {
     pub(crate) state: State,
-    pub(crate) fb: Framebuffer,
+    /// The framebuffer and the draws recorded for it: its pixels are reached only
+    /// through accessors that rasterize those draws first.
+    pub(crate) fb: Binned,
     pub(crate) error: GLenum,
     /// `Some(mode)` between `glBegin` and `glEnd`.
     pub(crate) begin_mode: Option<GLenum>,
@@ -171,9 +174,8 @@ pub struct Context {
     pub(crate) unmodelled_caps: Vec<GLenum>,
     /// `glPushAttrib`'s stack (`GL_ATTRIB_STACK_DEPTH` entries).
     pub(crate) attrib_stack: Vec<super::attrib::AttribEntry>,
-    /// Rendering profile and rasterizer threads (`crate::profile`).
+    /// Rendering profile (`crate::profile`).
     pub(crate) profile: crate::profile::Profile,
-    pub(crate) threads: usize,
     /// GLU's and GLUT's state for the `glu_*`/`glut_*` calls.
     pub(crate) utility: crate::utility::UtilityState,
     /// False for a window without a depth buffer: the depth test then always passes and
@@ -194,7 +196,7 @@ impl Context {
         }
         Ok(Context {
             state: State::new(width, height),
-            fb: Framebuffer::new(width, height),
+            fb: Binned::new(width, height),
             error: GL_NO_ERROR,
             begin_mode: None,
             vertices: Vec::new(),
@@ -210,7 +212,6 @@ impl Context {
             unmodelled_caps: Vec::new(),
             attrib_stack: Vec::new(),
             profile: crate::profile::Profile::Exact,
-            threads: 1,
             has_depth: true,
         })
     }
@@ -225,8 +226,14 @@ impl Context {
         if width > MAX_VIEWPORT_DIM || height > MAX_VIEWPORT_DIM {
             return Err(ContextError::TooLarge { width, height });
         }
-        if (width, height) != (self.fb.width, self.fb.height) {
-            self.fb = Framebuffer::new(width, height);
+        if (width, height) != (self.fb.width(), self.fb.height()) {
+            // What was drawn into the old buffer goes with it.
+            let (threads, shift) = (self.fb.threads(), self.fb.tile_rows_shift());
+            let deferred = self.fb.deferred();
+            self.fb = Binned::new(width, height);
+            self.fb.set_threads(threads);
+            self.fb.set_tile_rows_shift(shift);
+            self.fb.set_deferred(deferred);
         }
         Ok(())
     }
@@ -249,36 +256,76 @@ impl Context {
     /// The depth buffer for writing by a window system that hands it to its user
     /// (`OSMesaGetDepthBuffer`), 24-bit values, bottom row first.
     pub fn depth_buffer_mut(&mut self) -> &mut [u32] {
-        &mut self.fb.depth
+        &mut self.fb.pixels().depth
     }
 
     /// Framebuffer width.
     pub fn width(&self) -> u32 {
-        self.fb.width
+        self.fb.width()
     }
 
     /// Framebuffer height.
     pub fn height(&self) -> u32 {
-        self.fb.height
+        self.fb.height()
     }
 
-    /// The colour buffer, RGBA8, bottom row first (the order `glReadPixels` returns).
-    pub fn color_buffer(&self) -> &[u8] {
-        &self.fb.color
+    /// The colour buffer, RGBA8, bottom row first (the order `glReadPixels` returns),
+    /// with every draw issued so far in it.
+    pub fn color_buffer(&mut self) -> &[u8] {
+        &self.fb.framebuffer().color
     }
 
-    /// The depth buffer, 24-bit values, bottom row first.
-    pub fn depth_buffer(&self) -> &[u32] {
-        &self.fb.depth
+    /// The depth buffer, 24-bit values, bottom row first, with every draw issued so
+    /// far in it.
+    pub fn depth_buffer(&mut self) -> &[u32] {
+        &self.fb.framebuffer().depth
     }
 
-    /// The colour buffer as an image, top row first (as a PNG shows it).
-    pub fn to_image(&self) -> image::RgbaImage {
-        let (w, h) = (self.fb.width, self.fb.height);
+    /// Rasterizes every draw issued so far (what `glFinish` does; every accessor of
+    /// the pixels does it first).
+    pub fn finish_rendering(&mut self) {
+        self.fb.flush();
+    }
+
+    /// Whether draws are recorded and not yet rasterized (see [`crate::pipeline::binned`]).
+    pub fn rendering_pending(&self) -> bool {
+        self.fb.pending()
+    }
+
+    /// Whether filled triangles are recorded and rasterized per tile when pixels are
+    /// needed (the default), see [`crate::pipeline::binned`].
+    pub fn deferred_rendering(&self) -> bool {
+        self.fb.deferred()
+    }
+
+    /// With `false`, every draw is rasterized at once over the whole framebuffer on the
+    /// calling thread (the reference the deferred path is tested against); the bytes
+    /// are the same either way.
+    pub fn set_deferred_rendering(&mut self, deferred: bool) {
+        self.fb.set_deferred(deferred);
+    }
+
+    /// Rows per rasterizer tile, as a shift (see [`crate::pipeline::binned`]).
+    pub fn tile_rows_shift(&self) -> u32 {
+        self.fb.tile_rows_shift()
+    }
+
+    /// Sets the rows per rasterizer tile to `1 << shift` (at most
+    /// [`crate::pipeline::binned::MAX_TILE_ROWS_SHIFT`]); the rendered bytes do not
+    /// depend on it.
+    pub fn set_tile_rows_shift(&mut self, shift: u32) {
+        self.fb.set_tile_rows_shift(shift);
+    }
+
+    /// The colour buffer as an image, top row first (as a PNG shows it), with every
+    /// draw issued so far in it.
+    pub fn to_image(&mut self) -> image::RgbaImage {
+        let fb = self.fb.framebuffer();
+        let (w, h) = (fb.width, fb.height);
         let row = w as usize * 4;
-        let mut top_down = Vec::with_capacity(self.fb.color.len());
+        let mut top_down = Vec::with_capacity(fb.color.len());
         for y in (0..h as usize).rev() {
-            top_down.extend_from_slice(&self.fb.color[y * row..(y + 1) * row]);
+            top_down.extend_from_slice(&fb.color[y * row..(y + 1) * row]);
         }
         image::RgbaImage::from_raw(w, h, top_down).expect("buffer has width*height*4 bytes")
     }

@@ -705,11 +705,15 @@ impl Exec for Context {
         self.read_pixels_impl(x, y, width, height, format, ty, pixels);
     }
     fn flush(&mut self) {
-        // Rendering completes within each call; nothing is queued.
-        self.inside_begin_end();
+        // GL 1.5 section 5.5: glFlush and glFinish complete the commands issued so far.
+        if !self.inside_begin_end() {
+            self.fb.flush();
+        }
     }
     fn finish(&mut self) {
-        self.inside_begin_end();
+        if !self.inside_begin_end() {
+            self.fb.flush();
+        }
     }
     fn push_attrib(&mut self, mask: GLbitfield) {
         self.push_attrib_impl(mask);

@@ -279,7 +279,8 @@ impl Context {
                 return;
             }
         }
-        let (fw, fh) = (i64::from(self.fb.width), i64::from(self.fb.height));
+        let fb = self.fb.framebuffer();
+        let (fw, fh) = (i64::from(fb.width), i64::from(fb.height));
         for row in 0..h as usize {
             let base = layout.start + row * layout.stride;
             for col in 0..w as usize {
@@ -287,7 +288,7 @@ impl Context {
                 let o = base + col * 4;
                 if (0..fw).contains(&sx) && (0..fh).contains(&sy) {
                     let s = ((sy * fw + sx) * 4) as usize;
-                    out[o..o + 4].copy_from_slice(&self.fb.color[s..s + 4]);
+                    out[o..o + 4].copy_from_slice(&fb.color[s..s + 4]);
                 } else {
                     out[o..o + 4].fill(0);
                 }

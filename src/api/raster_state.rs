@@ -274,26 +274,16 @@ impl Context {
         if x1 <= x0 || y1 <= y0 {
             return;
         }
-        let w = self.fb.width as usize;
-        if mask & GL_COLOR_BUFFER_BIT != 0 && self.state.draw_buffer != GL_NONE {
-            let cc = self.state.clear_color.map(color_to_u8);
-            let value = u32::from_le_bytes(cc);
-            let cm = color_write_mask(self.state.color_mask);
-            for y in y0..y1 {
-                // The row's pixels in the rectangle, sliced once per row.
-                let row = y as usize * w;
-                let span = &mut self.fb.color[(row + x0 as usize) * 4..(row + x1 as usize) * 4];
-                for px in span.chunks_exact_mut(4) {
-                    let old = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
-                    px.copy_from_slice(&((value & cm) | (old & !cm)).to_le_bytes());
-                }
-            }
-        }
-        if mask & GL_DEPTH_BUFFER_BIT != 0 && self.state.depth_mask && self.has_depth {
-            let d = (self.state.clear_depth * f64::from(DEPTH_MAX)).round() as u32;
-            for y in y0..y1 {
-                self.fb.depth[y as usize * w + x0 as usize..y as usize * w + x1 as usize].fill(d);
-            }
-        }
+        let color =
+            (mask & GL_COLOR_BUFFER_BIT != 0 && self.state.draw_buffer != GL_NONE).then(|| {
+                let cc = self.state.clear_color.map(color_to_u8);
+                (
+                    u32::from_le_bytes(cc),
+                    color_write_mask(self.state.color_mask),
+                )
+            });
+        let depth = (mask & GL_DEPTH_BUFFER_BIT != 0 && self.state.depth_mask && self.has_depth)
+            .then(|| (self.state.clear_depth * f64::from(DEPTH_MAX)).round() as u32);
+        self.fb.clear([x0, y0, x1, y1], color, depth);
     }
 }

@@ -117,7 +117,12 @@ impl Context {
             vy as f32 + vh as f32 / 2.0,
             (n + f) / 2.0,
         ];
-        let mut rect = [0, 0, i64::from(self.fb.width), i64::from(self.fb.height)];
+        let mut rect = [
+            0,
+            0,
+            i64::from(self.fb.width()),
+            i64::from(self.fb.height()),
+        ];
         if st.scissor_enabled {
             let [sx, sy, sw, sh] = st.scissor.map(i64::from);
             rect = [
@@ -160,7 +165,7 @@ impl Context {
         DrawState {
             vp_scale,
             vp_translate,
-            fb_height: self.fb.height as f32,
+            fb_height: self.fb.height() as f32,
             rect,
             planes: ClipPlanes { user },
             cull,
@@ -206,7 +211,6 @@ impl Context {
             point_smooth: st.point_smooth,
             lights: (shading == Shading::Phong)
                 .then(|| LightSetup::new(&st.lighting, &st.lighting.material)),
-            threads: self.threads,
             profile: self.profile,
         }
     }

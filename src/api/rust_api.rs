@@ -148,7 +148,7 @@ impl Context {
     }
 
     /// Writes the colour buffer as an RGBA PNG, top row first.
-    pub fn save_png(&self, path: impl AsRef<std::path::Path>) -> Result<(), image::ImageError> {
+    pub fn save_png(&mut self, path: impl AsRef<std::path::Path>) -> Result<(), image::ImageError> {
         self.to_image()
             .save_with_format(path, image::ImageFormat::Png)
     }

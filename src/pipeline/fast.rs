@@ -164,7 +164,7 @@ fn pack_fixed(r: i32, g: i32, b: i32, a: i32) -> u32 {
 /// staged chunks. Spans whose colour needs clamping, narrow triangles and unaligned
 /// colour storage take [`fill_triangle`]'s staged path with the same colour source.
 pub fn fill_fixed<D: DepthTest, B: Blend>(
-    rows: &mut Rows<'_, '_>,
+    rows: &mut Rows<'_>,
     target: &Target<B>,
     cov: &Coverage,
     z: &Plane,
@@ -210,7 +210,7 @@ pub fn fill_fixed<D: DepthTest, B: Blend>(
 /// [`fill_triangle`]. The pixels, depths and colours are those of [`fill_triangle`]
 /// with the `Flat` shader.
 pub fn fill_flat<D: DepthTest, B: Blend>(
-    rows: &mut Rows<'_, '_>,
+    rows: &mut Rows<'_>,
     target: &Target<B>,
     cov: &Coverage,
     z: &Plane,
@@ -235,7 +235,7 @@ pub fn fill_flat<D: DepthTest, B: Blend>(
 /// written back unchanged, instead of first searching each row's span.
 #[inline(always)]
 fn fill_flat_small<D: DepthTest, B: Blend, const Z_CONST: bool>(
-    rows: &mut Rows<'_, '_>,
+    rows: &mut Rows<'_>,
     target: &Target<B>,
     cov: &Coverage,
     z: &Plane,

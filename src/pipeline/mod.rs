@@ -5,14 +5,18 @@
 //!
 //! Stages, in order, each in its own module:
 //! [`vertex`] (transform, [`lighting`]) → [`primitive`] (assembly) → [`clip`] →
-//! [`setup`] (fixed point, fill rule, planes) → [`raster`] / [`lines`] (with [`stipple`]
-//! and [`smooth`] lines and points) → [`fragment`].
+//! [`setup`] (fixed point, fill rule, planes) → [`binned`] (filled triangles recorded
+//! per tile, rasterized when pixels are needed, on the [`pool`]'s threads) →
+//! [`raster`] / [`lines`] (with [`stipple`] and [`smooth`] lines and points) →
+//! [`fragment`].
 
+pub mod binned;
 pub mod clip;
 pub mod fast;
 pub mod fragment;
 pub mod lighting;
 pub mod lines;
+pub mod pool;
 pub mod primitive;
 pub mod raster;
 pub mod setup;
@@ -21,15 +25,13 @@ pub mod stipple;
 pub mod vertex;
 
 use crate::profile::Profile;
+use binned::{Binned, PhongPlanes, Recorder, SetupTriangle, Shaded};
 use clip::{clip_line, clip_polygon, ClipPlanes};
 use fragment::{Blend, DepthTest, Ops};
 use lighting::LightSetup;
 use lines::{draw_line, draw_point, WinVertex};
 use primitive::{assemble, Assembled};
-use raster::{
-    fill_triangle, Affine, Flat, Perspective, PhongShader, Plane64, Reference, Rows, Shader,
-    Stripe, Target, WithSecondary,
-};
+use raster::{Affine, Flat, Perspective, Plane64, Reference, Rows, Target, WithSecondary};
 use setup::{coverage, fixed_area, setup_order, snap, snap_y_down, Plane, PlaneBasis};
 use stipple::LineStipple;
 use vertex::Vertex;
@@ -129,16 +131,7 @@ pub struct DrawState {
     pub lights: Option<LightSetup>,
     /// Rendering profile (`crate::profile`).
     pub profile: crate::profile::Profile,
-    /// Rasterizer threads (1: the calling thread only). Large filled draws are split
-    /// into stripes of rows; the result is identical for any count.
-    pub threads: usize,
 }
-
-/// Rows per stripe of a multi-threaded draw, as a shift.
-const STRIPE_SHIFT: u32 = 4;
-
-/// Fewest estimated pixels for which a draw is worth spreading over threads.
-const PARALLEL_MIN_PIXELS: i64 = 1 << 15;
 
 impl DrawState {
     /// Whether Mesa's draw module, not llvmpipe, applies polygon offset (and two-sided
@@ -246,7 +239,7 @@ fn color_of(v: &Vertex, face: usize, separate: bool) -> [f32; 4] {
 }
 
 /// Draws `verts` as primitive `mode` (a `glBegin` mode) into `fb`.
-pub fn draw(fb: &mut Framebuffer, ds: &DrawState, mode: GLenum, verts: &[Vertex]) {
+pub fn draw(fb: &mut Binned, ds: &DrawState, mode: GLenum, verts: &[Vertex]) {
     use fragment::*;
     macro_rules! with_blend {
         ($d:ty) => {
@@ -271,83 +264,46 @@ pub fn draw(fb: &mut Framebuffer, ds: &DrawState, mode: GLenum, verts: &[Vertex]
     }
 }
 
-/// Runs one draw, on stripes of rows in parallel when it is filled-only and large.
-fn run<D: DepthTest, B: Blend + Send>(
-    fb: &mut Framebuffer,
+/// Runs one draw: filled triangles are set up now and recorded into `fb`'s bins
+/// (`binned`); a draw with lines or points (primitives, or polygons in `GL_LINE` or
+/// `GL_POINT` mode) rasterizes what is recorded first and is then drawn at once, in
+/// order, on the calling thread (line stipple's counter runs along each primitive).
+fn run<D: DepthTest + 'static, B: Blend + Send + Sync + 'static>(
+    fb: &mut Binned,
     ds: &DrawState,
     blend: B,
     mode: GLenum,
     verts: &[Vertex],
 ) {
     let prims = assemble(mode, verts.len(), ds.path(mode, verts));
-    let threads = ds.threads.max(1);
-    let parallel = threads > 1
+    let binnable = fb.deferred()
         && prims.points.is_empty()
         && prims.lines.is_empty()
-        && ds.fill == [FillMode::Fill; 2]
-        && estimate_pixels(ds, verts, &prims) >= PARALLEL_MIN_PIXELS;
-    if !parallel {
-        let width = fb.width as usize;
-        Drawer::<D, B>::new(Dest::Whole(fb), width, ds, blend, mode).run(&prims, verts);
-        return;
-    }
-    let width = fb.width as usize;
-    let bands = raster::split(fb, STRIPE_SHIFT, threads);
-    std::thread::scope(|s| {
-        let mut bands = bands.into_iter();
-        let mine = bands.next();
-        for stripes in bands {
-            let prims = &prims;
-            s.spawn(move || {
-                Drawer::<D, B>::new(Dest::Band(stripes), width, ds, blend, mode).run(prims, verts)
-            });
-        }
-        if let Some(stripes) = mine {
-            Drawer::<D, B>::new(Dest::Band(stripes), width, ds, blend, mode).run(&prims, verts);
-        }
-    });
+        && ds.fill == [FillMode::Fill; 2];
+    let target = Drawer::<D, B>::target(ds, blend);
+    let dest = if binnable {
+        let lights = (ds.shading == Shading::Phong)
+            .then(|| ds.lights.clone())
+            .flatten();
+        Dest::Record(fb.record::<D, B>(target, lights))
+    } else {
+        Dest::Whole(fb.pixels())
+    };
+    Drawer::<D, B>::new(dest, ds, target, mode).run(&prims, verts);
 }
 
-/// A cheap upper estimate of the pixels a draw's triangles cover (bounding boxes),
-/// stopping once it reaches [`PARALLEL_MIN_PIXELS`].
-fn estimate_pixels(ds: &DrawState, verts: &[Vertex], prims: &Assembled) -> i64 {
-    let [rx0, ry0, rx1, ry1] = ds.rect;
-    let full = (rx1 - rx0).max(0) * (ry1 - ry0).max(0);
-    let mut sum = 0;
-    for t in &prims.tris {
-        let p = t.v.map(|i| verts[i].clip);
-        if p.iter().any(|c| c[3].is_nan() || c[3] <= 0.0) {
-            return full;
-        }
-        let win = p.map(|c| {
-            [
-                c[0] / c[3] * ds.vp_scale[0] + ds.vp_translate[0],
-                c[1] / c[3] * ds.vp_scale[1] + ds.vp_translate[1],
-            ]
-        });
-        let lo = |k: usize| win[0][k].min(win[1][k]).min(win[2][k]);
-        let hi = |k: usize| win[0][k].max(win[1][k]).max(win[2][k]);
-        let w = (hi(0).min(rx1 as f32) - lo(0).max(rx0 as f32)).max(0.0);
-        let h = (hi(1).min(ry1 as f32) - lo(1).max(ry0 as f32)).max(0.0);
-        sum += (w * h) as i64;
-        if sum >= PARALLEL_MIN_PIXELS {
-            break;
-        }
-    }
-    sum
-}
-
-/// Where a draw writes: the whole framebuffer, or one thread's stripes of rows (filled
-/// triangles only).
-enum Dest<'a> {
+/// Where a draw goes: drawn at once into the framebuffer, or set up and recorded into
+/// the bins of a [`Binned`] (filled triangles only). One per draw, on the stack, so
+/// the size of the recorder's fragment state costs nothing.
+#[allow(clippy::large_enum_variant)]
+enum Dest<'a, D: DepthTest + 'static, B: Blend + Send + Sync + 'static> {
     Whole(&'a mut Framebuffer),
-    Band(Vec<Stripe<'a>>),
+    Record(Recorder<'a, D, B>),
 }
 
 /// One draw with its depth test and blend fixed as types.
-struct Drawer<'a, D, B> {
-    dest: Dest<'a>,
-    width: usize,
+struct Drawer<'a, D: DepthTest + 'static, B: Blend + Send + Sync + 'static> {
+    dest: Dest<'a, D, B>,
     ds: &'a DrawState,
     target: Target<B>,
     /// The `glBegin` mode.
@@ -357,17 +313,20 @@ struct Drawer<'a, D, B> {
     _depth: std::marker::PhantomData<fn() -> D>,
 }
 
-impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
-    fn new(dest: Dest<'a>, width: usize, ds: &'a DrawState, blend: B, mode: GLenum) -> Self {
-        let target = Target {
+impl<'a, D: DepthTest + 'static, B: Blend + Send + Sync + 'static> Drawer<'a, D, B> {
+    /// The fragment state of a draw with state `ds` and blend `blend`.
+    fn target(ds: &DrawState, blend: B) -> Target<B> {
+        Target {
             blend,
             color_mask: ds.color_mask,
             depth_write: ds.depth_write,
             polygon_stipple: ds.polygon_stipple,
-        };
+        }
+    }
+
+    fn new(dest: Dest<'a, D, B>, ds: &'a DrawState, target: Target<B>, mode: GLenum) -> Self {
         Drawer {
             dest,
-            width,
             ds,
             target,
             mode,
@@ -450,14 +409,6 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                     flat,
                 );
             }
-        }
-    }
-
-    /// Whether any of rows `y0..=y1` is written by this drawer.
-    fn owns_any(&mut self, y0: i64, y1: i64) -> bool {
-        match &mut self.dest {
-            Dest::Whole(_) => true,
-            Dest::Band(stripes) => Rows::new(self.width, STRIPE_SHIFT, stripes).owns_any(y0, y1),
         }
     }
 
@@ -568,9 +519,6 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
             let Some(cov) = coverage(fixed, area, ds.rect, ds.fb_height as i64 - 1) else {
                 return;
             };
-            if !self.owns_any(cov.y0, cov.y1) {
-                return;
-            }
             Some(cov)
         } else {
             None
@@ -634,11 +582,11 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                     return self.smooth_fast(&cov, &z, &basis, colors);
                 }
                 match ds.shading {
-                    Shading::Flat => self.fill(&cov, &z, &Flat::new(flat.unwrap_or_default())),
+                    Shading::Flat => self.fill(&cov, &z, Flat::new(flat.unwrap_or_default())),
                     Shading::Phong => {
-                        let Some(lights) = ds.lights.as_ref() else {
+                        if ds.lights.is_none() {
                             return;
-                        };
+                        }
                         let inv_w = basis.plane(win.map(|w| w.inv_w));
                         let pl = |f: &dyn Fn(&Vertex) -> f32| {
                             basis.plane([
@@ -647,7 +595,7 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                                 f(tri[2]) * win[2].inv_w,
                             ])
                         };
-                        let shader = PhongShader {
+                        let shader = Shaded::Phong(PhongPlanes {
                             eye: [pl(&|v| v.eye[0]), pl(&|v| v.eye[1]), pl(&|v| v.eye[2])],
                             normal: [
                                 pl(&|v| v.normal[0]),
@@ -655,10 +603,9 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                                 pl(&|v| v.normal[2]),
                             ],
                             inv_w,
-                            lights,
                             face: color_face,
-                        };
-                        self.fill(&cov, &z, &shader);
+                        });
+                        self.fill(&cov, &z, shader);
                     }
                     Shading::Smooth => {
                         let primary = |c: [[f32; 4]; 3]| -> [[f32; 3]; 4] {
@@ -689,7 +636,7 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                                 self.fill(
                                     &cov,
                                     &z,
-                                    &Reference {
+                                    Reference {
                                         color: [r, g, b, a],
                                         inv_w,
                                     },
@@ -713,7 +660,7 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                                 self.fill(
                                     &cov,
                                     &z,
-                                    &WithSecondary {
+                                    WithSecondary {
                                         primary: per(cols),
                                         secondary: per(specs),
                                     },
@@ -721,8 +668,8 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                             } else {
                                 let shader = per(cols);
                                 match shader.constant() {
-                                    Some(c) => self.fill(&cov, &z, &Flat::new(c)),
-                                    None => self.fill(&cov, &z, &shader),
+                                    Some(c) => self.fill(&cov, &z, Flat::new(c)),
+                                    None => self.fill(&cov, &z, shader),
                                 }
                             }
                         } else {
@@ -731,7 +678,7 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                                 self.fill(
                                     &cov,
                                     &z,
-                                    &WithSecondary {
+                                    WithSecondary {
                                         primary: aff(cols),
                                         secondary: aff(specs),
                                     },
@@ -739,8 +686,8 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
                             } else {
                                 let shader = aff(cols);
                                 match shader.constant() {
-                                    Some(c) => self.fill(&cov, &z, &Flat::new(c)),
-                                    None => self.fill(&cov, &z, &shader),
+                                    Some(c) => self.fill(&cov, &z, Flat::new(c)),
+                                    None => self.fill(&cov, &z, shader),
                                 }
                             }
                         }
@@ -785,8 +732,7 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
     /// A flat- or smooth-shaded triangle (vertex colours `colors`, all the provoking
     /// vertex's for flat shading) the `fast` profile's way (`GL_FASTEST`, GL 1.5
     /// sections 3.5.1 and 5.6): equal vertex colours as one colour, others
-    /// screen-linear and stepped in fixed point. Out of line as
-    /// [`Drawer::fill_flat_fast`].
+    /// screen-linear and stepped in fixed point.
     #[inline(never)]
     fn smooth_fast(
         &mut self,
@@ -798,47 +744,29 @@ impl<'a, D: DepthTest, B: Blend> Drawer<'a, D, B> {
         let cols: [[f32; 3]; 4] =
             std::array::from_fn(|ch| [colors[0][ch], colors[1][ch], colors[2][ch]]);
         if let Some(c) = fast::uniform_color(&cols) {
-            return self.fill_flat_fast(cov, z, c);
+            return self.fill(cov, z, Shaded::FastFlat(c));
         }
         let planes = cols.map(|a| basis.plane(a));
-        self.fill_fixed(cov, z, &fast::FixedAffine::new(planes));
+        self.fill(cov, z, Shaded::FastFixed(fast::FixedAffine::new(planes)));
     }
 
-    /// [`Drawer::fill`] with one colour, the `fast` profile's way ([`fast::fill_flat`]).
-    /// Kept out of line so that the `exact` path through [`Drawer::triangle`] compiles
-    /// as it did without the `fast` profile.
-    #[inline(never)]
-    fn fill_flat_fast(&mut self, cov: &setup::Coverage, z: &Plane, color: [f32; 4]) {
-        self.with_rows(|rows, target| fast::fill_flat::<D, B>(rows, target, cov, z, color));
-    }
-
-    /// [`Drawer::fill`] with the `fast` profile's fixed-point colour ([`fast::fill_fixed`]),
-    /// out of line as [`Drawer::fill_flat_fast`].
-    #[inline(never)]
-    fn fill_fixed(&mut self, cov: &setup::Coverage, z: &Plane, shader: &fast::FixedAffine) {
-        self.with_rows(|rows, target| fast::fill_fixed::<D, B>(rows, target, cov, z, shader));
-    }
-
-    fn fill<S: Shader>(&mut self, cov: &setup::Coverage, z: &Plane, shader: &S) {
-        self.with_rows(|rows, target| fill_triangle::<S, D, B>(rows, target, cov, z, shader));
-    }
-
-    /// Runs `f` on the rows this drawer may write (the whole framebuffer, or this
-    /// thread's stripes) and its fragment target.
-    #[inline(always)]
-    fn with_rows(&mut self, f: impl FnOnce(&mut Rows<'_, '_>, &raster::Target<B>)) {
+    /// A set-up filled triangle: recorded into the bins, or drawn at once.
+    fn fill(&mut self, cov: &setup::Coverage, z: &Plane, shaded: impl Into<Shaded>) {
+        let shaded = shaded.into();
         match &mut self.dest {
-            Dest::Whole(fb) => {
-                let mut one = raster::whole(fb);
-                f(
-                    &mut Rows::new(self.width, raster::WHOLE, &mut one),
-                    &self.target,
-                );
-            }
-            Dest::Band(stripes) => f(
-                &mut Rows::new(self.width, STRIPE_SHIFT, stripes),
+            Dest::Whole(fb) => binned::raster_triangle::<D, B>(
+                &mut Rows::whole(fb),
                 &self.target,
+                cov,
+                z,
+                &shaded,
+                self.ds.lights.as_ref(),
             ),
+            Dest::Record(r) => r.push(SetupTriangle {
+                cov: *cov,
+                z: *z,
+                shaded,
+            }),
         }
     }
 }

@@ -11,10 +11,10 @@
 //! the same operations in the same order as the per-pixel definition, so the result is
 //! bit-identical to it.
 //!
-//! Rows are reached through [`Rows`], which may hold only some stripes of rows of the
-//! framebuffer: threads rasterize disjoint stripes of the same draw, each walking every
-//! triangle in order, so a pixel sees exactly the fragments, in the same order, as in a
-//! single-threaded draw.
+//! Rows are reached through [`Rows`], a band of whole rows of the framebuffer: a tile
+//! of [`super::binned`] rasterizes every triangle touching it, in draw order, on its own
+//! rows only, so a pixel sees exactly the fragments, in the same order, as in drawing
+//! the whole framebuffer one draw at a time.
 
 use super::fragment::{depth_to_fixed, pack_color, Blend, DepthTest};
 use super::lighting::{normalize, LightSetup};
@@ -404,96 +404,77 @@ pub fn fragment<D: DepthTest, B: Blend>(
     px.copy_from_slice(&out.to_le_bytes());
 }
 
-/// One stripe of rows: its colour (RGBA8) and depth, or `None` when another
-/// rasterizer owns it.
-pub type Stripe<'a> = Option<(&'a mut [u8], &'a mut [u32])>;
-
-/// Rows of a framebuffer that one rasterizer may write: all of them (one stripe), or
-/// the stripes of `1 << shift` rows that one thread owns.
-pub struct Rows<'s, 'a> {
+/// Rows of a framebuffer that one rasterizer may write: a band of whole rows
+/// `y0 .. y0 + rows` (all of them for an immediate draw, one tile of
+/// [`super::binned`] otherwise), colour RGBA8 and depth, row `y0` first.
+pub struct Rows<'a> {
     width: usize,
-    shift: u32,
-    stripes: &'s mut [Stripe<'a>],
+    y0: usize,
+    rows: usize,
+    color: &'a mut [u8],
+    depth: &'a mut [u32],
 }
 
-/// Stripe shift that makes the whole framebuffer one stripe.
-pub const WHOLE: u32 = usize::BITS - 1;
-
-/// The whole of `fb` as one stripe (for [`Rows::new`] with shift [`WHOLE`]).
-pub fn whole(fb: &mut Framebuffer) -> [Stripe<'_>; 1] {
-    [Some((&mut fb.color[..], &mut fb.depth[..]))]
-}
-
-/// Splits `fb` into stripes of `1 << shift` rows dealt round-robin to `n` owners: the
-/// stripe list of each owner (every list has one slot per stripe).
-pub fn split(fb: &mut Framebuffer, shift: u32, n: usize) -> Vec<Vec<Stripe<'_>>> {
-    let n = n.max(1);
-    let width = fb.width as usize;
-    let rows = 1usize << shift;
-    let count = (fb.height as usize).div_ceil(rows);
-    let mut out: Vec<Vec<Stripe<'_>>> = (0..n).map(|_| Vec::with_capacity(count)).collect();
-    let color = fb.color.chunks_mut(width * 4 * rows);
-    let depth = fb.depth.chunks_mut(width * rows);
-    for (i, (c, d)) in color.zip(depth).enumerate() {
-        let mut stripe = Some((c, d));
-        for (k, r) in out.iter_mut().enumerate() {
-            r.push(if i % n == k { stripe.take() } else { None });
-        }
-    }
-    out
-}
-
-impl<'s, 'a> Rows<'s, 'a> {
-    /// Rows of width `width` in stripes of `1 << shift` rows.
-    pub fn new(width: usize, shift: u32, stripes: &'s mut [Stripe<'a>]) -> Rows<'s, 'a> {
+impl<'a> Rows<'a> {
+    /// The band of rows from `y0` held in `color` (RGBA8) and `depth`, rows of `width`
+    /// pixels (as many rows as both hold).
+    pub fn new(width: usize, y0: usize, color: &'a mut [u8], depth: &'a mut [u32]) -> Rows<'a> {
+        let rows = if width == 0 {
+            0
+        } else {
+            (color.len() / (4 * width)).min(depth.len() / width)
+        };
         Rows {
             width,
-            shift,
-            stripes,
+            y0,
+            rows,
+            color,
+            depth,
         }
     }
 
-    /// Whether any row in `y0..=y1` is writable here.
-    pub fn owns_any(&self, y0: i64, y1: i64) -> bool {
-        if y1 < y0 || y1 < 0 {
-            return false;
-        }
-        let (s0, s1) = (
-            (y0.max(0) as usize) >> self.shift,
-            (y1 as usize) >> self.shift,
-        );
-        (s0..=s1.min(self.stripes.len().saturating_sub(1))).any(|s| self.stripes[s].is_some())
+    /// All of `fb`.
+    pub fn whole(fb: &'a mut Framebuffer) -> Rows<'a> {
+        Rows::new(fb.width as usize, 0, &mut fb.color, &mut fb.depth)
+    }
+
+    /// The band's first row and one past its last.
+    pub fn band(&self) -> (i64, i64) {
+        (self.y0 as i64, (self.y0 + self.rows) as i64)
+    }
+
+    /// Index of row `y` within the band.
+    #[inline(always)]
+    fn local(&self, y: i64) -> Option<usize> {
+        let local = usize::try_from(y).ok()?.checked_sub(self.y0)?;
+        (local < self.rows).then_some(local)
     }
 
     /// Colour (RGBA8) and depth of the `n` pixels from column `x` of row `y`, or `None`
-    /// when the row is not writable here or the pixels leave it: the sub-slices of
+    /// when the row is not in the band or the pixels leave it: the sub-slices of
     /// [`Rows::row`], found with one bounds check each instead of two.
     #[inline]
     pub(crate) fn span(&mut self, y: i64, x: usize, n: usize) -> Option<(&mut [u8], &mut [u32])> {
-        let y = usize::try_from(y).ok()?;
+        let local = self.local(y)?;
         let w = self.width;
         if x.checked_add(n)? > w {
             return None;
         }
-        let local = y & ((1usize << self.shift) - 1);
-        let (c, d) = self.stripes.get_mut(y >> self.shift)?.as_mut()?;
         let start = local * w + x;
         Some((
-            c.get_mut(start * 4..(start + n) * 4)?,
-            d.get_mut(start..start + n)?,
+            self.color.get_mut(start * 4..(start + n) * 4)?,
+            self.depth.get_mut(start..start + n)?,
         ))
     }
 
-    /// Colour (RGBA8) and depth of row `y`, or `None` when it is not writable here.
+    /// Colour (RGBA8) and depth of row `y`, or `None` when it is not in the band.
     #[inline]
     pub(crate) fn row(&mut self, y: i64) -> Option<(&mut [u8], &mut [u32])> {
-        let y = usize::try_from(y).ok()?;
-        let local = y & ((1usize << self.shift) - 1);
-        let (c, d) = self.stripes.get_mut(y >> self.shift)?.as_mut()?;
+        let local = self.local(y)?;
         let w = self.width;
         Some((
-            c.get_mut(local * w * 4..(local + 1) * w * 4)?,
-            d.get_mut(local * w..(local + 1) * w)?,
+            self.color.get_mut(local * w * 4..(local + 1) * w * 4)?,
+            self.depth.get_mut(local * w..(local + 1) * w)?,
         ))
     }
 }
@@ -627,7 +608,7 @@ pub(crate) const SMALL: usize = 16;
 /// same either way (both round once).
 #[inline]
 pub fn fill_triangle<S: Shader, D: DepthTest, B: Blend>(
-    rows: &mut Rows<'_, '_>,
+    rows: &mut Rows<'_>,
     target: &Target<B>,
     cov: &Coverage,
     z: &Plane,
@@ -646,7 +627,7 @@ pub fn fill_triangle<S: Shader, D: DepthTest, B: Blend>(
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "fma")]
 fn fill_triangle_fma<S: Shader, D: DepthTest, B: Blend>(
-    rows: &mut Rows<'_, '_>,
+    rows: &mut Rows<'_>,
     target: &Target<B>,
     cov: &Coverage,
     z: &Plane,
@@ -659,7 +640,7 @@ fn fill_triangle_fma<S: Shader, D: DepthTest, B: Blend>(
 /// the caller's target features).
 #[inline(always)]
 fn fill_triangle_any<S: Shader, D: DepthTest, B: Blend>(
-    rows: &mut Rows<'_, '_>,
+    rows: &mut Rows<'_>,
     target: &Target<B>,
     cov: &Coverage,
     z: &Plane,
@@ -679,7 +660,7 @@ fn fill_triangle_any<S: Shader, D: DepthTest, B: Blend>(
 /// the pixels themselves. The pixels, values and writes are those of [`fill_rows`].
 #[inline(always)]
 fn fill_small<S: Shader, D: DepthTest, B: Blend>(
-    rows: &mut Rows<'_, '_>,
+    rows: &mut Rows<'_>,
     target: &Target<B>,
     cov: &Coverage,
     z: &Plane,
@@ -861,7 +842,7 @@ pub(crate) fn write_words<D: DepthTest, B: Blend>(
 /// [`fill_triangle`] row by row: spans by division, processed in chunks of [`CHUNK`].
 #[inline(always)]
 fn fill_rows<S: Shader, D: DepthTest, B: Blend>(
-    rows: &mut Rows<'_, '_>,
+    rows: &mut Rows<'_>,
     target: &Target<B>,
     cov: &Coverage,
     z: &Plane,

@@ -242,9 +242,9 @@ pub fn with_gl<R>(f: impl FnOnce(&mut dyn Gl) -> R) -> Option<R> {
 /// (Mesa 22.3's OSMesa writes the user's buffer at `glFlush`/`glFinish` only; minigl
 /// writes it at those points too.)
 pub fn present(cc: &mut CContext) {
-    let (Some(backend), Some(buf)) = (&cc.backend, &cc.buffer) else {
+    let (Some(backend), Some(buf)) = (&mut cc.backend, &cc.buffer) else {
         return;
     };
-    let ctx = backend.context();
+    let ctx = backend.context_mut();
     buf.write_from(ctx.color_buffer(), cc.row_length, cc.y_up);
 }

@@ -545,7 +545,7 @@ fn minigl_trace_records_a_replayable_stream() {
         "{text}"
     );
     let stream = minigl::glt::parse(&text, "cube.glt").unwrap();
-    let (ctx, _) = minigl::glt::replay_minigl(&stream).unwrap();
+    let (mut ctx, _) = minigl::glt::replay_minigl(&stream).unwrap();
     let frame = read_image(&work.join("cube.ppm")).unwrap();
     let replayed = read_image_from(ctx.to_image());
     assert_eq!(
@@ -597,7 +597,7 @@ fn traced_client_arrays_replay_on_minigl_and_mesa() {
             "{name}: the trace carries the arrays"
         );
         let stream = minigl::glt::parse(&text, &trace.display().to_string()).unwrap();
-        let (ctx, _) = minigl::glt::replay_minigl(&stream).unwrap();
+        let (mut ctx, _) = minigl::glt::replay_minigl(&stream).unwrap();
         let frame = read_image(&frame_path).unwrap();
         assert_eq!(
             frame,

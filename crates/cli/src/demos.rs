@@ -112,7 +112,7 @@ fn stream_demo(file: &str, case: &str) -> Result<Demo, String> {
 }
 
 fn scene_demo(file: &str, scene: &Scene, opts: &RenderOptions) -> Result<Demo, String> {
-    let (ctx, stream) = render_scene(scene, opts)?;
+    let (mut ctx, stream) = render_scene(scene, opts)?;
     let class = scene_class(opts);
     Ok(Demo {
         file: file.to_string(),

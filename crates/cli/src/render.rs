@@ -173,7 +173,7 @@ pub fn run_render(a: &RenderArgs) -> Result<ExitCode, String> {
                 width,
                 height,
             };
-            let (ctx, stream) = render_scene(&scene, &opts)?;
+            let (mut ctx, stream) = render_scene(&scene, &opts)?;
             if let Some(f) = &emit {
                 f.write(glt::write(&stream).as_bytes())?;
             }
@@ -191,7 +191,7 @@ pub fn run_render(a: &RenderArgs) -> Result<ExitCode, String> {
             let r = if a.mesa {
                 render_mesa(&stream, Backend::Egl, Driver::Llvmpipe).map_err(|e| e.to_string())?
             } else {
-                let (ctx, queries) = glt::replay_minigl(&stream)
+                let (mut ctx, queries) = glt::replay_minigl(&stream)
                     .map_err(|e| e.in_file(&a.input.display().to_string()).to_string())?;
                 run::Rendered {
                     image: ctx.to_image(),
