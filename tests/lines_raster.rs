@@ -294,7 +294,8 @@ fn lines_are_depth_tested_with_their_interpolated_depth() {
     gl.vertex3f(7.5, 0.5, 1.0);
     gl.vertex3f(7.5, 15.5, -1.0);
     gl.end();
-    let mut px = |x: u32, y: u32| gl.color_buffer()[((y * N + x) * 4) as usize..][..3].to_vec();
+    let buf = gl.color_buffer().to_vec();
+    let px = |x: u32, y: u32| buf[((y * N + x) * 4) as usize..][..3].to_vec();
     assert_eq!(px(7, 4), [0, 255, 0], "near half in front");
     assert_eq!(px(7, 10), [255, 0, 0], "far half behind");
     assert_eq!(px(7, 2), [0, 255, 0]);

@@ -245,5 +245,6 @@ pub fn present(cc: &mut CContext) {
     let (Some(backend), Some(buf)) = (&mut cc.backend, &cc.buffer) else {
         return;
     };
-    buf.write_from(backend.context_mut().color_buffer(), cc.row_length, cc.y_up);
+    let ctx = backend.context_mut();
+    buf.write_from(ctx.color_buffer(), cc.row_length, cc.y_up);
 }
