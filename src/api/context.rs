@@ -245,7 +245,9 @@ impl Context {
             return Err(ContextError::TooLarge { width, height });
         }
         if (width, height) != (self.fb.width(), self.fb.height()) {
-            // What was drawn into the old buffer goes with it.
+            // What was drawn into the old buffer goes with it, the primitives Mesa's
+            // buffer still holds included (making a context current flushes them).
+            self.draw_pending();
             let (threads, shift) = (self.fb.threads(), self.fb.tile_rows_shift());
             let deferred = self.fb.deferred();
             self.fb = Binned::new(width, height);
