@@ -310,10 +310,11 @@ impl Context {
         self.fb.flush();
     }
 
-    /// Whether draws are recorded and not yet rasterized (see [`crate::pipeline::binned`]),
-    /// or ended primitives wait for the next to extend them ([`Context::pending`]).
+    /// Whether draws are recorded and not yet rasterized (see [`crate::pipeline::binned`]).
+    /// (An ended primitive that Mesa's buffer would still hold for the next to extend is
+    /// not a recorded draw yet: every reader draws it first.)
     pub fn rendering_pending(&self) -> bool {
-        self.pending.is_some() || self.fb.pending()
+        self.fb.pending()
     }
 
     /// Whether filled triangles are recorded and rasterized per tile when pixels are
