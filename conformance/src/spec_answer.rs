@@ -108,18 +108,13 @@ fn light_index(c: &Call) -> Option<usize> {
     usize::try_from(l).ok().filter(|l| *l < LIGHTS)
 }
 
-/// `glMaterialf GL_FRONT GL_SHININESS 0`.
-fn zero_front_shininess(line: usize, col: usize) -> Option<Call> {
-    Some(Call {
-        func: glt::signature("glMaterialf")?,
-        args: vec![
-            Arg::Int(GL_FRONT as i64),
-            Arg::Int(GL_SHININESS as i64),
-            Arg::Float(0.0),
-        ],
-        line,
-        col,
-    })
+/// The call `name(args)` at `at`'s line and column (a rewrite's call stands where the
+/// call that needs it stands).
+fn call_at(name: &str, args: Vec<Arg>, at: &Call) -> Option<Call> {
+    let mut call = glt::make_call(name, args)?;
+    call.line = at.line;
+    call.col = at.col;
+    Some(call)
 }
 
 /// The stream Mesa renders for `stream` so that its answer is the spec's (module
@@ -198,7 +193,12 @@ pub fn for_mesa(stream: &Stream) -> Cow<'_, Stream> {
                 }
             }
             "glBegin" if t.zero_shininess_departure() => {
-                if let Some(m) = zero_front_shininess(c.line, c.col) {
+                let zero = vec![
+                    Arg::Int(GL_FRONT as i64),
+                    Arg::Int(GL_SHININESS as i64),
+                    Arg::Float(0.0),
+                ];
+                if let Some(m) = call_at("glMaterialf", zero, c) {
                     out.push(m);
                     changed = true;
                 }
@@ -278,20 +278,13 @@ fn with_front_twins(calls: &[Call]) -> Vec<Call> {
             "glBegin" => inside = true,
             "glEnd" => inside = false,
             _ if !compiling && !inside && back_colour_material(c) => {
-                if let Some(flush) = glt::signature("glFlush") {
-                    out.push(Call {
-                        func: flush,
-                        args: vec![],
-                        line: c.line,
-                        col: c.col,
-                    });
-                }
+                out.extend(call_at("glFlush", vec![], c));
             }
             _ if !compiling && back_colour_material(c) => {
                 let m = ctx.state().lighting.material[0];
                 let front = [m.ambient, m.diffuse, m.specular, m.emission];
                 for &k in material_params(int(c, 1).unwrap_or(0)) {
-                    if let Some(twin) = front_material(k, front[k], c.line, c.col) {
+                    if let Some(twin) = front_material(k, front[k], c) {
                         out.push(twin);
                     }
                 }
@@ -315,14 +308,6 @@ fn loops_without_cuts(calls: &[Call]) -> Vec<Call> {
     };
     let mut compiling = false;
     let mut in_loop = false;
-    let call = |name: &str, args: Vec<Arg>, c: &Call| -> Option<Call> {
-        Some(Call {
-            func: glt::signature(name)?,
-            args,
-            line: c.line,
-            col: c.col,
-        })
-    };
     for c in calls {
         minigl::glt::replay_call(c, &mut ctx);
         match c.func.name {
@@ -338,8 +323,8 @@ fn loops_without_cuts(calls: &[Call]) -> Vec<Call> {
                     .iter()
                     .map(|v| Arg::Float(f64::from(*v)))
                     .collect();
-                out.extend(call("glColor4f", color, c));
-                out.extend(call("glNormal3f", normal, c));
+                out.extend(call_at("glColor4f", color, c));
+                out.extend(call_at("glNormal3f", normal, c));
                 continue;
             }
             "glEnd" => in_loop = false,
@@ -369,7 +354,7 @@ fn loops_without_cuts(calls: &[Call]) -> Vec<Call> {
                 let f = |v: f64| Arg::Float(f64::from(v as f32));
                 if let (true, Some(v4)) = (
                     ok,
-                    call(
+                    call_at(
                         "glVertex4f",
                         vec![f(xyz[0]), f(xyz[1]), f(xyz[2]), Arg::Float(1.0)],
                         c,
@@ -386,19 +371,15 @@ fn loops_without_cuts(calls: &[Call]) -> Vec<Call> {
     out
 }
 
-/// `glMaterialfv GL_FRONT <param k> v`.
-fn front_material(k: usize, v: [f32; 4], line: usize, col: usize) -> Option<Call> {
+/// `glMaterialfv GL_FRONT <param k> v` at `at`'s place.
+fn front_material(k: usize, v: [f32; 4], at: &Call) -> Option<Call> {
     let pname = [GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION][k];
-    Some(Call {
-        func: glt::signature("glMaterialfv")?,
-        args: vec![
-            Arg::Int(GL_FRONT as i64),
-            Arg::Int(pname as i64),
-            Arg::Array(v.iter().map(|x| f64::from(*x)).collect()),
-        ],
-        line,
-        col,
-    })
+    let args = vec![
+        Arg::Int(GL_FRONT as i64),
+        Arg::Int(pname as i64),
+        Arg::Array(v.iter().map(|x| f64::from(*x)).collect()),
+    ];
+    call_at("glMaterialfv", args, at)
 }
 
 #[cfg(test)]

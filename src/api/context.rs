@@ -468,10 +468,12 @@ impl Context {
                 p.verts.extend_from_slice(&verts);
             }
         } else {
-            self.draw_pending();
+            // The piece's vertices become the pending draw; the drawn one's buffer is
+            // reused for the next piece.
+            let spare = self.draw_pending_into_spare();
             self.pending = Some(PendingDraw {
                 mode: end.mode,
-                verts: verts.clone(),
+                verts: std::mem::replace(&mut verts, spare),
             });
         }
         if end.drawn || !mergeable(end.mode) {
@@ -483,12 +485,21 @@ impl Context {
 
     /// Draws the ended primitives Mesa's buffer holds as one draw, if any.
     pub(crate) fn draw_pending(&mut self) {
-        if let Some(p) = self.pending.take() {
-            if !p.verts.is_empty() {
-                let ds = self.draw_state();
-                pipeline::draw(&mut self.fb, &ds, p.mode, &p.verts);
-            }
+        self.draw_pending_into_spare();
+    }
+
+    /// [`Context::draw_pending`], returning the drawn vertices' buffer, emptied (an
+    /// empty one when nothing was pending).
+    fn draw_pending_into_spare(&mut self) -> Vec<Vertex> {
+        let Some(mut p) = self.pending.take() else {
+            return Vec::new();
+        };
+        if !p.verts.is_empty() {
+            let ds = self.draw_state();
+            pipeline::draw(&mut self.fb, &ds, p.mode, &p.verts);
         }
+        p.verts.clear();
+        p.verts
     }
 
     /// Draws one piece of a primitive: one draw of the pipeline, after the ended
