@@ -19,14 +19,21 @@ pub struct ClipPlanes {
 /// Number of view-volume planes.
 const VIEW_PLANES: usize = 6;
 
+// The view-volume planes in the order Mesa's draw module numbers and clips them
+// (`draw->plane[0..6]` in `draw_context.c`, the clip mask bits of `draw_llvm.c`):
+// right (x <= w), left, top (y <= w), bottom, near (z >= -w), far. The order decides
+// where the clipped polygon starts, hence the fan of triangles it is drawn as and the
+// rounding of their planes: a triangle crossing the left and the right plane has pixels
+// one unit apart when the left plane is clipped first.
+
 #[inline]
 fn view_distance(v: &Vertex, plane: usize) -> f32 {
     let c = v.clip;
     match plane {
-        0 => c[3] + c[0],
-        1 => c[3] - c[0],
-        2 => c[3] + c[1],
-        3 => c[3] - c[1],
+        0 => c[3] - c[0],
+        1 => c[3] + c[0],
+        2 => c[3] - c[1],
+        3 => c[3] + c[1],
         4 => c[3] + c[2],
         _ => c[3] - c[2],
     }
@@ -53,10 +60,10 @@ impl ClipPlanes {
     pub fn outcode(&self, v: &Vertex) -> u32 {
         let c = v.clip;
         let view = [
-            c[3] + c[0],
             c[3] - c[0],
-            c[3] + c[1],
+            c[3] + c[0],
             c[3] - c[1],
+            c[3] + c[1],
             c[3] + c[2],
             c[3] - c[2],
         ];
@@ -195,7 +202,8 @@ mod tests {
             v(0.0, 1.0, 0.0, 1.0),
         ];
         let mask = poly.iter().fold(0, |m, x| m | planes.outcode(x));
-        assert_eq!(mask, 1 << 1);
+        // Bit 0 is the right plane, as in Mesa's draw module.
+        assert_eq!(mask, 1 << 0);
         let mut edges = vec![true; 3];
         clip_polygon(&planes, mask, &mut poly, &mut edges);
         assert_eq!(poly.len(), 4);

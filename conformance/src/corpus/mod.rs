@@ -47,6 +47,7 @@ pub const HAND_WRITTEN: &[&str] = &[
     "diff/back-material-after-end-twoside",
     "diff/quads-merged-draw-pipeline-split",
     "diff/line-loop-cut-twice",
+    "diff/clip-right-plane-first",
 ];
 
 /// One generated stream.
