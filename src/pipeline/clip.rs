@@ -83,6 +83,7 @@ impl ClipPlanes {
 fn lerp(a: &Vertex, b: &Vertex, t: f32) -> Vertex {
     let l = |x: f32, y: f32| x + t * (y - x);
     let mut r = *a;
+    r.clipped = true;
     for i in 0..4 {
         r.clip[i] = l(a.clip[i], b.clip[i]);
         r.eye[i] = l(a.eye[i], b.eye[i]);
@@ -208,6 +209,11 @@ mod tests {
         clip_polygon(&planes, mask, &mut poly, &mut edges);
         assert_eq!(poly.len(), 4);
         assert!(poly.iter().all(|p| p.clip[0] <= 1.0 + 1e-6));
+        // The two vertices on x = w are the clipper's (their window positions are then
+        // computed unfused), the two kept ones are not.
+        let made: Vec<bool> = poly.iter().map(|p| p.clipped).collect();
+        assert_eq!(made.iter().filter(|m| **m).count(), 2);
+        assert!(poly.iter().all(|p| p.clipped == (p.clip[0] == 1.0)));
         // The edge along x = w is not a boundary edge.
         assert_eq!(edges.iter().filter(|e| !**e).count(), 1);
     }

@@ -48,6 +48,7 @@ pub const HAND_WRITTEN: &[&str] = &[
     "diff/quads-merged-draw-pipeline-split",
     "diff/line-loop-cut-twice",
     "diff/clip-right-plane-first",
+    "diff/clipper-vertices-unfused",
 ];
 
 /// One generated stream.
