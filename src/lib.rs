@@ -68,6 +68,7 @@ pub mod glu;
 pub mod glut;
 pub mod lecture;
 pub mod math;
+pub mod matrix;
 pub mod pipeline;
 pub mod profile;
 pub mod utility;

@@ -138,86 +138,6 @@ pub fn ortho(l: f32, r: f32, b: f32, t: f32, n: f32, f: f32) -> Mat4 {
     m
 }
 
-/// The inverse of `m` (general 4×4, by cofactors in f64), or `None` when singular.
-/// Used for the normal matrix (GL 1.5 section 2.10.3).
-pub fn invert(m: &Mat4) -> Option<Mat4> {
-    let a: Vec<f64> = m.iter().map(|&v| v as f64).collect();
-    let mut inv = [0.0f64; 16];
-    inv[0] = a[5] * a[10] * a[15] - a[5] * a[11] * a[14] - a[9] * a[6] * a[15]
-        + a[9] * a[7] * a[14]
-        + a[13] * a[6] * a[11]
-        - a[13] * a[7] * a[10];
-    inv[4] = -a[4] * a[10] * a[15] + a[4] * a[11] * a[14] + a[8] * a[6] * a[15]
-        - a[8] * a[7] * a[14]
-        - a[12] * a[6] * a[11]
-        + a[12] * a[7] * a[10];
-    inv[8] = a[4] * a[9] * a[15] - a[4] * a[11] * a[13] - a[8] * a[5] * a[15]
-        + a[8] * a[7] * a[13]
-        + a[12] * a[5] * a[11]
-        - a[12] * a[7] * a[9];
-    inv[12] = -a[4] * a[9] * a[14] + a[4] * a[10] * a[13] + a[8] * a[5] * a[14]
-        - a[8] * a[6] * a[13]
-        - a[12] * a[5] * a[10]
-        + a[12] * a[6] * a[9];
-    inv[1] = -a[1] * a[10] * a[15] + a[1] * a[11] * a[14] + a[9] * a[2] * a[15]
-        - a[9] * a[3] * a[14]
-        - a[13] * a[2] * a[11]
-        + a[13] * a[3] * a[10];
-    inv[5] = a[0] * a[10] * a[15] - a[0] * a[11] * a[14] - a[8] * a[2] * a[15]
-        + a[8] * a[3] * a[14]
-        + a[12] * a[2] * a[11]
-        - a[12] * a[3] * a[10];
-    inv[9] = -a[0] * a[9] * a[15] + a[0] * a[11] * a[13] + a[8] * a[1] * a[15]
-        - a[8] * a[3] * a[13]
-        - a[12] * a[1] * a[11]
-        + a[12] * a[3] * a[9];
-    inv[13] = a[0] * a[9] * a[14] - a[0] * a[10] * a[13] - a[8] * a[1] * a[14]
-        + a[8] * a[2] * a[13]
-        + a[12] * a[1] * a[10]
-        - a[12] * a[2] * a[9];
-    inv[2] = a[1] * a[6] * a[15] - a[1] * a[7] * a[14] - a[5] * a[2] * a[15]
-        + a[5] * a[3] * a[14]
-        + a[13] * a[2] * a[7]
-        - a[13] * a[3] * a[6];
-    inv[6] = -a[0] * a[6] * a[15] + a[0] * a[7] * a[14] + a[4] * a[2] * a[15]
-        - a[4] * a[3] * a[14]
-        - a[12] * a[2] * a[7]
-        + a[12] * a[3] * a[6];
-    inv[10] = a[0] * a[5] * a[15] - a[0] * a[7] * a[13] - a[4] * a[1] * a[15]
-        + a[4] * a[3] * a[13]
-        + a[12] * a[1] * a[7]
-        - a[12] * a[3] * a[5];
-    inv[14] = -a[0] * a[5] * a[14] + a[0] * a[6] * a[13] + a[4] * a[1] * a[14]
-        - a[4] * a[2] * a[13]
-        - a[12] * a[1] * a[6]
-        + a[12] * a[2] * a[5];
-    inv[3] = -a[1] * a[6] * a[11] + a[1] * a[7] * a[10] + a[5] * a[2] * a[11]
-        - a[5] * a[3] * a[10]
-        - a[9] * a[2] * a[7]
-        + a[9] * a[3] * a[6];
-    inv[7] = a[0] * a[6] * a[11] - a[0] * a[7] * a[10] - a[4] * a[2] * a[11]
-        + a[4] * a[3] * a[10]
-        + a[8] * a[2] * a[7]
-        - a[8] * a[3] * a[6];
-    inv[11] = -a[0] * a[5] * a[11] + a[0] * a[7] * a[9] + a[4] * a[1] * a[11]
-        - a[4] * a[3] * a[9]
-        - a[8] * a[1] * a[7]
-        + a[8] * a[3] * a[5];
-    inv[15] = a[0] * a[5] * a[10] - a[0] * a[6] * a[9] - a[4] * a[1] * a[10]
-        + a[4] * a[2] * a[9]
-        + a[8] * a[1] * a[6]
-        - a[8] * a[2] * a[5];
-    let det = a[0] * inv[0] + a[1] * inv[4] + a[2] * inv[8] + a[3] * inv[12];
-    if det == 0.0 || !det.is_finite() {
-        return None;
-    }
-    let mut out = [0.0f32; 16];
-    for (o, v) in out.iter_mut().zip(inv.iter()) {
-        *o = (v / det) as f32;
-    }
-    Some(out)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -252,17 +172,5 @@ mod tests {
         translate(&mut m, 1.0, 2.0, 3.0);
         scale(&mut m, 2.0, 2.0, 2.0);
         assert_eq!(transform(&m, [1.0, 1.0, 1.0, 1.0]), [3.0, 4.0, 5.0, 1.0]);
-    }
-
-    #[test]
-    fn invert_of_product_is_identity() {
-        let mut m = rotation(33.0, 1.0, 2.0, 3.0).unwrap();
-        translate(&mut m, 4.0, -1.0, 2.0);
-        scale(&mut m, 2.0, 0.5, 3.0);
-        let p = mul(&m, &invert(&m).unwrap());
-        for (i, v) in p.iter().enumerate() {
-            assert!((v - IDENTITY[i]).abs() < 1e-5, "{i}: {v}");
-        }
-        assert!(invert(&[0.0; 16]).is_none());
     }
 }

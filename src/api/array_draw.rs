@@ -291,6 +291,7 @@ impl Context {
                 verts.push(self.process_vertex(v));
             }
         }
+        self.state.analyse_matrices();
         let ds = self.draw_state();
         if indexed && mode == GL_QUADS && ds.fill == [pipeline::FillMode::Fill; 2] {
             // Mesa draws indexed quads as the triangles p0 p1 p3 and p1 p2 p3 (measured:

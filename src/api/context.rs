@@ -443,6 +443,8 @@ impl Context {
         if self.inside_begin_end() {
             return;
         }
+        // Mesa validates its state at glBegin, analysing the matrices.
+        self.state.analyse_matrices();
         self.begin_mode = Some(mode);
         self.vertices.clear();
         self.imm.begin(mode);
@@ -495,6 +497,7 @@ impl Context {
             return Vec::new();
         };
         if !p.verts.is_empty() {
+            self.state.analyse_matrices();
             let ds = self.draw_state();
             pipeline::draw(&mut self.fb, &ds, p.mode, &p.verts);
         }
@@ -509,6 +512,7 @@ impl Context {
         if verts.is_empty() {
             return;
         }
+        self.state.analyse_matrices();
         let ds = self.draw_state();
         pipeline::draw(&mut self.fb, &ds, mode, verts);
     }
@@ -537,6 +541,7 @@ impl Context {
     /// The per-vertex stage for object position `p` with the current colour and normal.
     pub(crate) fn process_vertex(&mut self, p: [f32; 4]) -> Vertex {
         if self.vertex_setup.is_none() {
+            self.state.analyse_matrices();
             self.vertex_setup = Some(self.resolve_vertex_setup());
         }
         let setup = self.vertex_setup.as_ref().expect("just resolved");

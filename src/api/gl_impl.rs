@@ -477,7 +477,7 @@ impl Exec for Context {
         self.matrix_mode_impl(mode);
     }
     fn load_identity(&mut self) {
-        self.load_matrix_impl(crate::math::IDENTITY);
+        self.load_identity_impl();
     }
     fn load_matrixf(&mut self, m: &[f32; 16]) {
         self.load_matrix_impl(*m);
@@ -498,7 +498,7 @@ impl Exec for Context {
         self.pop_matrix_impl();
     }
     fn translatef(&mut self, x: f32, y: f32, z: f32) {
-        self.with_matrix(|m| crate::math::translate(m, x, y, z));
+        self.with_matrix(|m| m.translate(x, y, z));
     }
     fn translated(&mut self, x: f64, y: f64, z: f64) {
         self.translatef(x as f32, y as f32, z as f32);
@@ -510,7 +510,7 @@ impl Exec for Context {
         self.rotate_impl(angle as f32, x as f32, y as f32, z as f32);
     }
     fn scalef(&mut self, x: f32, y: f32, z: f32) {
-        self.with_matrix(|m| crate::math::scale(m, x, y, z));
+        self.with_matrix(|m| m.scale(x, y, z));
     }
     fn scaled(&mut self, x: f64, y: f64, z: f64) {
         self.scalef(x as f32, y as f32, z as f32);

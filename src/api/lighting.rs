@@ -37,6 +37,14 @@ impl Context {
             self.set_error(GL_INVALID_ENUM);
             return;
         };
+        if pname == GL_SPOT_DIRECTION {
+            // Mesa analyses the modelview matrix here (`_mesa_light`).
+            self.state
+                .modelview
+                .last_mut()
+                .expect("stack never empty")
+                .analyse();
+        }
         let mv = *self.state.modelview();
         let l = &mut self.state.lighting.lights[i];
         match pname {

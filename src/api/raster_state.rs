@@ -269,6 +269,7 @@ impl Context {
             self.set_error(GL_INVALID_VALUE);
             return;
         }
+        self.state.analyse_matrices();
         let ds = self.draw_state();
         let [x0, y0, x1, y1] = ds.rect;
         if x1 <= x0 || y1 <= y0 {

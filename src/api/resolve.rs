@@ -3,7 +3,7 @@
 
 use super::context::Context;
 use crate::gl::*;
-use crate::math::{self, invert};
+use crate::math;
 use crate::pipeline::clip::ClipPlanes;
 use crate::pipeline::fragment::{
     blend_color_to_u8, color_to_unorm8, color_write_mask, AlphaTest, BlendEq, BlendFunc, ColorOp,
@@ -17,6 +17,13 @@ use crate::pipeline::{DepthMode, DrawState, FillMode, Shading};
 pub const MIN_SIZE: f32 = 1.0;
 /// Largest point size and line width rasterized, as Mesa's llvmpipe (255).
 pub const MAX_SIZE: f32 = 255.0;
+
+/// The row vector `v` times `m` (`_mesa_transform_vector`).
+fn row_times(v: [f32; 4], m: &math::Mat4) -> [f32; 4] {
+    std::array::from_fn(|c| {
+        v[0] * m[c * 4] + v[1] * m[c * 4 + 1] + v[2] * m[c * 4 + 2] + v[3] * m[c * 4 + 3]
+    })
+}
 
 fn fill_mode(mode: GLenum) -> FillMode {
     match mode {
@@ -32,20 +39,24 @@ impl Context {
         let st = &self.state;
         let mv = *st.modelview();
         let mvp = math::mul(st.projection(), &mv);
-        // Normals transform by the inverse transpose of the upper 3×3 (GL 1.5 section 2.10.3).
-        let inv = invert(&mv).unwrap_or(math::IDENTITY);
+        // Normals transform by the inverse transpose of the upper 3×3 (GL 1.5 section
+        // 2.10.3), the inverse Mesa computes for the kind of matrix (`matrix::Matrix`).
+        let inv = *st.modelview_matrix().inverse();
         let normal_matrix = [
             [inv[0], inv[4], inv[8]],
             [inv[1], inv[5], inv[9]],
             [inv[2], inv[6], inv[10]],
         ];
-        let rescale = if st.lighting.rescale_normal && !st.lighting.normalize {
-            let s = (inv[2] * inv[2] + inv[6] * inv[6] + inv[10] * inv[10]).sqrt();
-            if s > 0.0 && s.is_finite() {
-                1.0 / s
-            } else {
-                1.0
-            }
+        // Mesa's factor (`update_modelview_scale`): exactly 1 for a matrix known to keep
+        // lengths, else one over the length of the inverse's third column (1 when that
+        // is below 1e-6).
+        let rescale = if st.lighting.rescale_normal
+            && !st.lighting.normalize
+            && !st.modelview_matrix().is_length_preserving()
+        {
+            let f = inv[2] * inv[2] + inv[6] * inv[6] + inv[10] * inv[10];
+            let f = if f < 1e-12 { 1.0 } else { f };
+            1.0 / f.sqrt()
         } else {
             1.0
         };
@@ -132,12 +143,17 @@ impl Context {
                 rect[3].min(sy + sh),
             ];
         }
+        // The eye-space planes in clip coordinates, by the projection's inverse as Mesa
+        // computes them (`_mesa_update_clip_plane`: the row vector times the inverse),
+        // so that vertices are tested in clip coordinates (GL 1.5 section 2.12 allows
+        // either: the planes are equivalent).
+        let proj_inv = st.projection_matrix().inverse();
         let user = st
             .clip_planes
             .iter()
             .zip(st.clip_enabled.iter())
             .filter(|(_, e)| **e)
-            .map(|(p, _)| p.map(|c| c as f32))
+            .map(|(p, _)| row_times(p.map(|c| c as f32), proj_inv))
             .collect();
         let cull = if st.cull_enabled {
             match st.cull_mode {

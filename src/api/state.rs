@@ -1,7 +1,8 @@
 //! All GL state minigl models, with GL's initial values (GL 1.5 chapter 6, Tables 6.5-6.31).
 
 use crate::gl::*;
-use crate::math::{Mat4, IDENTITY};
+use crate::math::Mat4;
+use crate::matrix::Matrix;
 
 /// Depth of the modelview and projection stacks (`GL_MAX_*_STACK_DEPTH`, Mesa's 32).
 pub const MAX_STACK_DEPTH: usize = 32;
@@ -216,9 +217,9 @@ pub struct State {
     /// `GL_MATRIX_MODE`.
     pub matrix_mode: GLenum,
     /// Modelview stack, top last.
-    pub modelview: Vec<Mat4>,
+    pub modelview: Vec<Matrix>,
     /// Projection stack, top last.
-    pub projection: Vec<Mat4>,
+    pub projection: Vec<Matrix>,
     /// `GL_VIEWPORT` x, y, width, height.
     pub viewport: [i32; 4],
     /// `GL_DEPTH_RANGE` near, far (clamped to [0, 1]).
@@ -304,8 +305,8 @@ impl State {
     pub fn new(width: u32, height: u32) -> State {
         State {
             matrix_mode: GL_MODELVIEW,
-            modelview: vec![IDENTITY],
-            projection: vec![IDENTITY],
+            modelview: vec![Matrix::IDENTITY],
+            projection: vec![Matrix::IDENTITY],
             viewport: [0, 0, width as i32, height as i32],
             depth_range: [0.0, 1.0],
             color: [1.0; 4],
@@ -381,11 +382,37 @@ impl State {
 
     /// The top of the modelview stack.
     pub fn modelview(&self) -> &Mat4 {
+        self.modelview_matrix().get()
+    }
+
+    /// The top of the modelview stack with what is known about it.
+    pub fn modelview_matrix(&self) -> &Matrix {
         self.modelview.last().expect("stack never empty")
     }
 
     /// The top of the projection stack.
     pub fn projection(&self) -> &Mat4 {
+        self.projection_matrix().get()
+    }
+
+    /// The top of the projection stack with what is known about it.
+    pub fn projection_matrix(&self) -> &Matrix {
         self.projection.last().expect("stack never empty")
+    }
+
+    /// Brings the kinds and inverses of the matrices a draw reads up to date, as Mesa's
+    /// state validation does: the modelview always, the projection when a clip plane is
+    /// enabled (its inverse takes the planes to clip coordinates).
+    pub fn analyse_matrices(&mut self) {
+        self.modelview
+            .last_mut()
+            .expect("stack never empty")
+            .analyse();
+        if self.clip_enabled.iter().any(|e| *e) {
+            self.projection
+                .last_mut()
+                .expect("stack never empty")
+                .analyse();
+        }
     }
 }

@@ -6,10 +6,11 @@ use super::state::{MAX_CLIP_PLANES, MAX_STACK_DEPTH};
 use crate::framebuffer::MAX_VIEWPORT_DIM;
 use crate::gl::*;
 use crate::math::{self, Mat4};
+use crate::matrix::Matrix;
 
 impl Context {
     /// The current matrix stack, or `None` when the matrix mode is outside the subset.
-    fn stack(&mut self) -> Option<&mut Vec<Mat4>> {
+    fn stack(&mut self) -> Option<&mut Vec<Matrix>> {
         match self.state.matrix_mode {
             GL_MODELVIEW => Some(&mut self.state.modelview),
             GL_PROJECTION => Some(&mut self.state.projection),
@@ -18,7 +19,7 @@ impl Context {
     }
 
     /// Applies `f` to the top of the current stack (outside Begin/End).
-    pub(crate) fn with_matrix(&mut self, f: impl FnOnce(&mut Mat4)) {
+    pub(crate) fn with_matrix(&mut self, f: impl FnOnce(&mut Matrix)) {
         if self.inside_begin_end() {
             return;
         }
@@ -43,11 +44,15 @@ impl Context {
     }
 
     pub(crate) fn load_matrix_impl(&mut self, m: Mat4) {
-        self.with_matrix(|top| *top = m);
+        self.with_matrix(|top| top.load(&m));
+    }
+
+    pub(crate) fn load_identity_impl(&mut self) {
+        self.with_matrix(Matrix::load_identity);
     }
 
     pub(crate) fn mult_matrix_impl(&mut self, m: Mat4) {
-        self.with_matrix(|top| *top = math::mul(top, &m));
+        self.with_matrix(|top| top.mult(&m));
     }
 
     pub(crate) fn push_matrix_impl(&mut self) {
@@ -59,7 +64,10 @@ impl Context {
             self.set_error(GL_STACK_OVERFLOW);
             return;
         }
-        let top = *stack.last().expect("stack never empty");
+        // Mesa analyses the matrix it copies.
+        let top = stack.last_mut().expect("stack never empty");
+        top.analyse();
+        let top = *top;
         stack.push(top);
     }
 
@@ -80,9 +88,7 @@ impl Context {
         if self.inside_begin_end() {
             return;
         }
-        if let Some(r) = math::rotation(angle, x, y, z) {
-            self.mult_matrix_impl(r);
-        }
+        self.with_matrix(|top| top.rotate(angle, x, y, z));
     }
 
     /// `glFrustum` (GL 1.5 section 2.10.2): `GL_INVALID_VALUE` for non-positive near or far,
@@ -99,7 +105,7 @@ impl Context {
             return;
         }
         let m = math::frustum(l, r, b, t, n, f);
-        self.mult_matrix_impl(m);
+        self.with_matrix(|top| top.frustum(&m));
     }
 
     /// `glOrtho`: `GL_INVALID_VALUE` for left = right, bottom = top or near = far.
@@ -114,7 +120,7 @@ impl Context {
             return;
         }
         let m = math::ortho(l, r, b, t, n, f);
-        self.mult_matrix_impl(m);
+        self.with_matrix(|top| top.ortho(&m));
     }
 
     /// `glViewport` (GL 1.5 section 2.11.1): negative sizes are `GL_INVALID_VALUE`; sizes
@@ -150,7 +156,9 @@ impl Context {
             self.set_error(GL_INVALID_ENUM);
             return;
         };
-        let inv = math::invert(self.state.modelview()).unwrap_or(math::IDENTITY);
+        let mv = self.state.modelview.last_mut().expect("stack never empty");
+        mv.analyse();
+        let inv = *mv.inverse();
         let e = eq.map(|v| v as f32);
         // Row vector times inverse: e' = e M^-1.
         let mut out = [0.0f64; 4];

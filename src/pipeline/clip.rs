@@ -12,7 +12,8 @@ use super::vertex::Vertex;
 /// The planes a primitive is clipped against.
 #[derive(Clone, Debug, Default)]
 pub struct ClipPlanes {
-    /// Enabled user planes, eye coordinates (a, b, c, d): inside where `a x + b y + c z + d w >= 0`.
+    /// Enabled user planes in clip coordinates (a, b, c, d): inside where
+    /// `a x + b y + c z + d w >= 0` for the clip coordinates (x, y, z, w).
     pub user: Vec<[f32; 4]>,
 }
 
@@ -47,7 +48,8 @@ impl ClipPlanes {
             view_distance(v, p)
         } else {
             let u = &self.user[p - VIEW_PLANES];
-            u[0] * v.eye[0] + u[1] * v.eye[1] + u[2] * v.eye[2] + u[3] * v.eye[3]
+            let c = v.clip;
+            u[0] * c[0] + u[1] * c[1] + u[2] * c[2] + u[3] * c[3]
         }
     }
 
@@ -72,7 +74,7 @@ impl ClipPlanes {
             code |= u32::from(d.is_nan() || *d < 0.0) << p;
         }
         for (i, u) in self.user.iter().enumerate() {
-            let d = u[0] * v.eye[0] + u[1] * v.eye[1] + u[2] * v.eye[2] + u[3] * v.eye[3];
+            let d = u[0] * c[0] + u[1] * c[1] + u[2] * c[2] + u[3] * c[3];
             code |= u32::from(d.is_nan() || d < 0.0) << (VIEW_PLANES + i);
         }
         code

@@ -49,6 +49,9 @@ pub const HAND_WRITTEN: &[&str] = &[
     "diff/line-loop-cut-twice",
     "diff/clip-right-plane-first",
     "diff/clipper-vertices-unfused",
+    "diff/clip-plane-loaded-projection",
+    "diff/clip-plane-by-mesa-inverse",
+    "diff/normal-matrix-of-a-rotation",
 ];
 
 /// One generated stream.
