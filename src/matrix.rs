@@ -191,6 +191,11 @@ impl Matrix {
         &self.inv
     }
 
+    /// Whether the last [`Matrix::analyse`] found no inverse.
+    pub fn is_singular(&self) -> bool {
+        self.flags & SINGULAR != 0
+    }
+
     /// Whether the matrix is known to keep lengths (rotations and translations only):
     /// then Mesa's normal rescale factor is exactly 1.
     pub fn is_length_preserving(&self) -> bool {

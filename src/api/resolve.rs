@@ -145,15 +145,25 @@ impl Context {
         }
         // The eye-space planes in clip coordinates, by the projection's inverse as Mesa
         // computes them (`_mesa_update_clip_plane`: the row vector times the inverse),
-        // so that vertices are tested in clip coordinates (GL 1.5 section 2.12 allows
-        // either: the planes are equivalent).
-        let proj_inv = st.projection_matrix().inverse();
+        // so that vertices are tested in clip coordinates (GL 1.5 section 2.12: the
+        // planes are equivalent). A singular projection has no inverse (Mesa then uses
+        // the identity, README "Where minigl deliberately differs"): the planes stay in
+        // eye coordinates.
+        let proj = st.projection_matrix();
+        let eye_space = proj.is_singular();
         let user = st
             .clip_planes
             .iter()
             .zip(st.clip_enabled.iter())
             .filter(|(_, e)| **e)
-            .map(|(p, _)| row_times(p.map(|c| c as f32), proj_inv))
+            .map(|(p, _)| {
+                let p = p.map(|c| c as f32);
+                if eye_space {
+                    p
+                } else {
+                    row_times(p, proj.inverse())
+                }
+            })
             .collect();
         let cull = if st.cull_enabled {
             match st.cull_mode {
@@ -183,7 +193,7 @@ impl Context {
             vp_translate,
             fb_height: self.fb.height() as f32,
             rect,
-            planes: ClipPlanes { user },
+            planes: ClipPlanes { user, eye_space },
             cull,
             front_ccw: st.front_face == GL_CCW,
             fill: [fill_mode(st.polygon_mode[0]), fill_mode(st.polygon_mode[1])],

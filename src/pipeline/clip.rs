@@ -12,9 +12,12 @@ use super::vertex::Vertex;
 /// The planes a primitive is clipped against.
 #[derive(Clone, Debug, Default)]
 pub struct ClipPlanes {
-    /// Enabled user planes in clip coordinates (a, b, c, d): inside where
-    /// `a x + b y + c z + d w >= 0` for the clip coordinates (x, y, z, w).
+    /// Enabled user planes (a, b, c, d): inside where `a x + b y + c z + d w >= 0`, in
+    /// clip coordinates (x, y, z, w), or in eye coordinates when `eye_space`.
     pub user: Vec<[f32; 4]>,
+    /// The planes are in eye coordinates (a singular projection has no inverse to take
+    /// them to clip coordinates).
+    pub eye_space: bool,
 }
 
 /// Number of view-volume planes.
@@ -48,7 +51,7 @@ impl ClipPlanes {
             view_distance(v, p)
         } else {
             let u = &self.user[p - VIEW_PLANES];
-            let c = v.clip;
+            let c = if self.eye_space { v.eye } else { v.clip };
             u[0] * c[0] + u[1] * c[1] + u[2] * c[2] + u[3] * c[3]
         }
     }
@@ -70,6 +73,7 @@ impl ClipPlanes {
             c[3] - c[2],
         ];
         let mut code = 0;
+        let c = if self.eye_space { v.eye } else { v.clip };
         for (p, d) in view.iter().enumerate() {
             code |= u32::from(d.is_nan() || *d < 0.0) << p;
         }
@@ -275,6 +279,7 @@ mod tests {
     fn user_plane_clips_lines() {
         let planes = ClipPlanes {
             user: vec![[1.0, 0.0, 0.0, 0.0]],
+            eye_space: true,
         };
         let mut a = v(-0.5, 0.0, 0.0, 1.0);
         a.eye = [-0.5, 0.0, 0.0, 1.0];

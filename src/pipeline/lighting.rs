@@ -157,6 +157,18 @@ fn lp_log2(x: f32) -> f32 {
     y.mul_add(lp_polynomial(z, &LP_LOG2_POLY), logexp)
 }
 
+/// A lit colour component clamped to [0, 1] as Mesa's draw module clamps vertex colours
+/// (`do_clamp_vertex_color`: `max(min(v, 1), 0)` with the SSE `minps`/`maxps`, which
+/// return their second operand when one is NaN): NaN becomes 1. A NaN comes from an
+/// infinite specular power times a zero specular product (a normal longer than one
+/// under a high shininess), where GL 1.5 section 2.14.1 leaves the result open.
+#[inline]
+fn clamp_color(v: f32) -> f32 {
+    let sse_min = |a: f32, b: f32| if a < b { a } else { b };
+    let sse_max = |a: f32, b: f32| if a > b { a } else { b };
+    sse_max(sse_min(v, 1.0), 0.0)
+}
+
 /// One enabled light, with everything that does not depend on the vertex precomputed.
 #[derive(Clone, Copy, Debug)]
 struct ActiveLight {
@@ -374,7 +386,7 @@ impl LightSetup {
                 }
             }
         }
-        let clamp = |v: f32| if v >= 0.0 { v.min(1.0) } else { 0.0 };
+        let clamp = clamp_color;
         Lit {
             primary: [
                 clamp(col0[0]),
@@ -394,6 +406,16 @@ impl LightSetup {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn lit_colours_clamp_nan_to_one_as_mesa_does() {
+        assert_eq!(clamp_color(f32::NAN), 1.0);
+        assert_eq!(clamp_color(f32::INFINITY), 1.0);
+        assert_eq!(clamp_color(f32::NEG_INFINITY), 0.0);
+        assert_eq!(clamp_color(0.25), 0.25);
+        assert_eq!(clamp_color(-0.0).to_bits(), 0.0f32.to_bits());
+        assert_eq!(clamp_color(1.5), 1.0);
+    }
     use crate::api::state::State;
 
     /// The lighting equation term by term in f64, written independently of `shade`.

@@ -50,6 +50,7 @@ pub const HAND_WRITTEN: &[&str] = &[
     "diff/clip-right-plane-first",
     "diff/clipper-vertices-unfused",
     "diff/clip-plane-loaded-projection",
+    "diff/specular-nan-clamps-to-one",
     "diff/clip-plane-by-mesa-inverse",
     "diff/normal-matrix-of-a-rotation",
 ];
