@@ -10,6 +10,7 @@
 pub mod compare;
 pub mod features;
 pub mod generator;
+pub mod probe;
 pub mod report;
 pub mod shrink;
 

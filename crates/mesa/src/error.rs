@@ -89,6 +89,24 @@ pub enum MesaError {
         /// What it would have read.
         detail: String,
     },
+    /// A stream cannot be replayed into the float framebuffer in the frame of Mesa's
+    /// window-system buffers ([`crate::frame`]): a call whose effect the rewrite does not
+    /// carry over.
+    Unflippable {
+        /// The stream line of the call.
+        line: usize,
+        /// The stream column of the call.
+        col: usize,
+        /// The call's name.
+        call: &'static str,
+        /// Why it cannot be carried over.
+        reason: String,
+    },
+    /// The float framebuffer object could not be made, or feedback mode failed.
+    FloatTarget {
+        /// What went wrong.
+        detail: String,
+    },
     /// The client-side colour buffer could not be allocated.
     OutOfMemory {
         /// Bytes requested.
@@ -154,6 +172,13 @@ impl fmt::Display for MesaError {
                 write!(f, "could not make the Mesa context current: {detail}")
             }
             MesaError::ClientMemory { line, detail } => write!(f, "line {line}: {detail}"),
+            MesaError::Unflippable {
+                line,
+                col,
+                call,
+                reason,
+            } => write!(f, "{line}:{col}: {call}: {reason}"),
+            MesaError::FloatTarget { detail } => write!(f, "float framebuffer: {detail}"),
             MesaError::OutOfMemory { bytes } => {
                 write!(f, "could not allocate {bytes} bytes for the colour buffer")
             }

@@ -48,10 +48,16 @@ mod client;
 mod egl;
 mod env;
 mod error;
+mod float;
+pub mod frame;
 mod glfns;
 mod osmesa;
 
 pub use error::MesaError;
+pub use float::{
+    quantize, replay_float, FeedbackItem, FeedbackKind, FloatImage, FloatReadout, FloatRender,
+    FEEDBACK_CAPACITY,
+};
 
 use glfns::GlFns;
 use minigl::gl::types::*;
@@ -460,7 +466,7 @@ impl MesaContext {
 
     /// Makes this context current on this thread unless this crate made it current
     /// last. False when that fails (see [`MesaContext::status`]).
-    fn ensure_current(&mut self) -> bool {
+    pub(crate) fn ensure_current(&mut self) -> bool {
         if self.failure.is_some() {
             return false;
         }
@@ -486,7 +492,7 @@ impl MesaContext {
     pub fn read_color(&mut self) -> Vec<u8> {
         let (w, h) = (self.options.width as usize, self.options.height as usize);
         let mut pixels = vec![0u8; w * h * 4];
-        self.read_framebuffer(GL_RGBA, GL_UNSIGNED_BYTE, &mut pixels);
+        self.read_framebuffer(GL_RGBA, GL_UNSIGNED_BYTE, &mut pixels, true);
         pixels
     }
 
@@ -495,14 +501,23 @@ impl MesaContext {
     pub fn read_depth(&mut self) -> Vec<u32> {
         let (w, h) = (self.options.width as usize, self.options.height as usize);
         let mut bytes = vec![0u8; w * h * 4];
-        self.read_framebuffer(GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, &mut bytes);
+        self.read_framebuffer(GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, &mut bytes, true);
         bytes
             .chunks_exact(4)
             .map(|b| u32::from_ne_bytes([b[0], b[1], b[2], b[3]]) >> 8)
             .collect()
     }
 
-    fn read_framebuffer(&mut self, format: GLenum, ty: GLenum, out: &mut [u8]) {
+    /// `glReadPixels` of the whole framebuffer with GL's initial pack modes, from the
+    /// front buffer when `front` (a window-system buffer's only one; a framebuffer
+    /// object reads its colour attachment).
+    pub(crate) fn read_framebuffer(
+        &mut self,
+        format: GLenum,
+        ty: GLenum,
+        out: &mut [u8],
+        front: bool,
+    ) {
         if !self.ensure_current() {
             return;
         }
@@ -520,7 +535,9 @@ impl MesaContext {
             // while the context is current.
             unsafe { (self.pixel_storei)(*p, v) };
         }
-        self.read_buffer(GL_FRONT);
+        if front {
+            self.read_buffer(GL_FRONT);
+        }
         self.finish();
         let (w, h) = (
             self.options.width as GLsizei,
@@ -531,7 +548,9 @@ impl MesaContext {
             // SAFETY: as above, with the values the driver reported.
             unsafe { (self.pixel_storei)(*p, v) };
         }
-        self.read_buffer(read_buffer[0] as GLenum);
+        if front {
+            self.read_buffer(read_buffer[0] as GLenum);
+        }
     }
 
     /// `glGetString`: the driver's string, `None` for NULL.
