@@ -69,6 +69,7 @@ pub mod glut;
 pub mod lecture;
 pub mod math;
 pub mod pipeline;
+pub mod probe;
 pub mod profile;
 pub mod utility;
 

@@ -21,6 +21,7 @@
 use super::fast;
 use super::fragment::{Blend, DepthTest};
 use super::lighting::LightSetup;
+use super::probe::Probe;
 use super::raster::{
     fill_triangle, Affine, Flat, Perspective, PhongShader, Reference, Rows, Target, WithSecondary,
 };
@@ -106,7 +107,8 @@ pub struct SetupTriangle {
     pub shaded: Shaded,
 }
 
-/// Rasterizes one set-up triangle on `rows` (the pixels of its box there).
+/// Rasterizes one set-up triangle on `rows` (the pixels of its box there); with a
+/// probe, the triangle's index in its list, whose pixels it evaluates first.
 pub fn raster_triangle<D: DepthTest, B: Blend>(
     rows: &mut Rows<'_>,
     target: &Target<B>,
@@ -114,7 +116,11 @@ pub fn raster_triangle<D: DepthTest, B: Blend>(
     z: &Plane,
     shaded: &Shaded,
     lights: Option<&LightSetup>,
+    probe: Option<(&Probe, usize)>,
 ) {
+    if let Some((p, index)) = probe {
+        p.observe::<D, B>(rows, target, cov, z, shaded, lights, index);
+    }
     match shaded {
         Shaded::Flat(s) => fill_triangle::<Flat, D, B>(rows, target, cov, z, s),
         Shaded::Affine(s) => fill_triangle::<Affine, D, B>(rows, target, cov, z, s),
@@ -206,6 +212,7 @@ impl<D: DepthTest, B: Blend + Send + Sync> Command for TriangleDraw<D, B> {
                     &t.z,
                     &t.shaded,
                     self.lights.as_ref(),
+                    None,
                 );
             }
         }
@@ -263,6 +270,8 @@ pub struct Binned {
     threads: usize,
     /// Draw every triangle at once instead (see [`Binned::set_deferred`]).
     at_once: bool,
+    /// The pixel probe, when set (see [`Binned::set_probe`]).
+    probe: Option<Arc<Probe>>,
 }
 
 impl std::fmt::Debug for Binned {
@@ -289,6 +298,7 @@ impl Binned {
             shift: TILE_ROWS_SHIFT,
             threads: 1,
             at_once: false,
+            probe: None,
         };
         b.reset_bins();
         b
@@ -347,7 +357,8 @@ impl Binned {
     /// calling thread (`false`: the reference the binned path is tested against).
     pub fn set_deferred(&mut self, deferred: bool) {
         self.flush();
-        self.at_once = !deferred;
+        // A probe needs issue order (`set_probe`).
+        self.at_once = !deferred || self.probe.is_some();
     }
 
     /// Rows per tile, as a shift.
@@ -364,6 +375,21 @@ impl Binned {
         self.reset_bins();
     }
 
+    /// Sets (or removes) the pixel probe ([`super::probe`]). With a probe, draws are
+    /// rasterized at once (what is recorded is drawn first), so that the probe sees the
+    /// triangles in issue order.
+    pub fn set_probe(&mut self, probe: Option<Arc<Probe>>) {
+        if probe.is_some() {
+            self.set_deferred(false);
+        }
+        self.probe = probe;
+    }
+
+    /// The pixel probe, when set.
+    pub fn probe(&self) -> Option<&Arc<Probe>> {
+        self.probe.as_ref()
+    }
+
     /// Records `glClear` of `rect` ([x0, y0, x1, y1), inside the framebuffer): the
     /// colour `(value, write mask)` and the depth value, each when cleared.
     pub fn clear(&mut self, rect: [i64; 4], color: Option<(u32, u32)>, depth: Option<u32>) {
@@ -372,6 +398,11 @@ impl Binned {
             return;
         }
         let clear = Clear { rect, color, depth };
+        if let (Some(p), Some((_, mask))) = (&self.probe, color) {
+            if mask != 0 {
+                p.clear(rect);
+            }
+        }
         if self.at_once {
             self.flush();
             return clear.raster(&mut Rows::whole(&mut self.fb), &[]);

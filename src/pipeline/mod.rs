@@ -18,6 +18,7 @@ pub mod lighting;
 pub mod lines;
 pub mod pool;
 pub mod primitive;
+pub mod probe;
 pub mod raster;
 pub mod setup;
 pub mod smooth;
@@ -276,6 +277,7 @@ fn run<D: DepthTest + 'static, B: Blend + Send + Sync + 'static>(
     verts: &[Vertex],
 ) {
     let prims = assemble(mode, verts.len(), ds.path(mode, verts));
+    let probe = fb.probe().cloned();
     let binnable = fb.deferred()
         && prims.points.is_empty()
         && prims.lines.is_empty()
@@ -289,7 +291,9 @@ fn run<D: DepthTest + 'static, B: Blend + Send + Sync + 'static>(
     } else {
         Dest::Whole(fb.pixels())
     };
-    Drawer::<D, B>::new(dest, ds, target, mode).run(&prims, verts);
+    let mut drawer = Drawer::<D, B>::new(dest, ds, target, mode);
+    drawer.probe = probe;
+    drawer.run(&prims, verts);
 }
 
 /// The faces (for the polygon mode, and for two-sided colour) of a triangle whose
@@ -350,6 +354,9 @@ struct Drawer<'a, D: DepthTest + 'static, B: Blend + Send + Sync + 'static> {
     mode: GLenum,
     /// Line stipple's counter, when stipple is on.
     stipple: Option<LineStipple>,
+    /// The pixel probe, and the list index of the triangle being set up.
+    probe: Option<std::sync::Arc<probe::Probe>>,
+    listed: usize,
     _depth: std::marker::PhantomData<fn() -> D>,
 }
 
@@ -373,6 +380,8 @@ impl<'a, D: DepthTest + 'static, B: Blend + Send + Sync + 'static> Drawer<'a, D,
             stipple: ds
                 .line_stipple
                 .map(|(factor, pattern)| LineStipple::new(factor, pattern, ds.line_smooth)),
+            probe: None,
+            listed: 0,
             _depth: std::marker::PhantomData,
         }
     }
@@ -387,6 +396,9 @@ impl<'a, D: DepthTest + 'static, B: Blend + Send + Sync + 'static> Drawer<'a, D,
     /// A point, smooth or not (the polygon stipple does not apply to points).
     fn point(&mut self, w: &WinVertex) {
         let ds = self.ds;
+        if let Some(p) = &self.probe {
+            p.other_primitive();
+        }
         if let Dest::Whole(fb) = &mut self.dest {
             if ds.point_smooth {
                 let target = Target {
@@ -421,6 +433,9 @@ impl<'a, D: DepthTest + 'static, B: Blend + Send + Sync + 'static> Drawer<'a, D,
 
     fn raster_line(&mut self, a: &WinVertex, b: &WinVertex, flat: Option<[f32; 4]>) {
         let ds = self.ds;
+        if let Some(p) = &self.probe {
+            p.other_primitive();
+        }
         if let Dest::Whole(fb) = &mut self.dest {
             if ds.line_smooth {
                 let target = Target {
@@ -540,6 +555,13 @@ impl<'a, D: DepthTest + 'static, B: Blend + Send + Sync + 'static> Drawer<'a, D,
     fn triangle(&mut self, tri: [&Vertex; 3], edges: [bool; 3], provoking: &Vertex, restart: bool) {
         let ds = self.ds;
         let win = tri.map(|v| ds.tri_window(v));
+        if let Some(p) = &self.probe {
+            self.listed = p.list(probe::ListedTriangle {
+                window: win.map(|w| [w.pos[0], w.y_down, w.pos[2]]),
+                colors: tri.map(|v| color_of(v, 0, ds.separate_specular)),
+                face: None,
+            });
+        }
         // llvmpipe snaps in its y-down framebuffer frame; mirroring the snapped integer
         // back to y-up is exact, mirroring the float first is not (setup::snap_y_down).
         let fixed = win.map(|w| (snap(w.pos[0]), snap_y_down(w.y_down, ds.fb_height)));
@@ -564,6 +586,10 @@ impl<'a, D: DepthTest + 'static, B: Blend + Send + Sync + 'static> Drawer<'a, D,
             }
             (face, if ds.two_side { face } else { 0 })
         };
+        if let Some(p) = &self.probe {
+            let colors = tri.map(|v| color_of(v, color_face, ds.separate_specular));
+            p.set_face(self.listed, face, colors);
+        }
         let fill = ds.fill[face];
         let cov = if fill == FillMode::Fill {
             let Some(cov) = coverage(fixed, area, ds.rect, ds.fb_height as i64 - 1) else {
@@ -811,6 +837,7 @@ impl<'a, D: DepthTest + 'static, B: Blend + Send + Sync + 'static> Drawer<'a, D,
                 z,
                 &shaded,
                 self.ds.lights.as_ref(),
+                self.probe.as_deref().map(|p| (p, self.listed)),
             ),
             Dest::Record(r) => r.push(SetupTriangle {
                 cov: *cov,

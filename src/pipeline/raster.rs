@@ -66,7 +66,7 @@ impl RowPlane {
     }
     /// The value at column `x`.
     #[inline(always)]
-    fn at(&self, x: f32) -> f32 {
+    pub(crate) fn at(&self, x: f32) -> f32 {
         self.p.at(x, self.y)
     }
     /// The 24-bit depth at pixel `x` of the row (the plane being a depth plane).
