@@ -189,9 +189,86 @@ pub struct DiffArgs {
     /// Compare one `.glt` file instead of generated streams (prints differing pixels).
     #[arg(long, value_name = "FILE.glt")]
     pub replay: Option<PathBuf>,
+    /// With --replay: a pixel `X,Y` (y from the top) whose colour before 8-bit
+    /// quantization is printed for minigl and for Mesa (repeatable).
+    #[arg(long, value_name = "X,Y", requires = "replay")]
+    pub probe: Vec<String>,
+    /// With --replay: list the triangles after clipping on both sides (minigl's setup
+    /// input, Mesa's feedback mode).
+    #[arg(long, requires = "replay")]
+    pub feedback: bool,
     /// Worker threads (default: the number of cores).
     #[arg(long, short)]
     pub jobs: Option<usize>,
+}
+
+/// Parses `--probe X,Y`.
+pub fn parse_probe(s: &str) -> Result<(u32, u32), String> {
+    let bad = || format!("--probe {s}: expected X,Y (pixel indices, y from the top)");
+    let (x, y) = s.split_once(',').ok_or_else(bad)?;
+    Ok((
+        x.trim().parse().map_err(|_| bad())?,
+        y.trim().parse().map_err(|_| bad())?,
+    ))
+}
+
+/// The `--probe` and `--feedback` output of `minigl diff --replay`.
+fn probe_output(
+    a: &DiffArgs,
+    text: &str,
+    file: &Path,
+    backend: Backend,
+    driver: Driver,
+) -> Result<(), String> {
+    let stream =
+        minigl::glt::parse(text, &file.display().to_string()).map_err(|e| e.to_string())?;
+    let pixels = a
+        .probe
+        .iter()
+        .map(|p| parse_probe(p))
+        .collect::<Result<Vec<_>, _>>()?;
+    probe::flippable(&stream).map_err(|e| format!("{}:{e}", file.display()))?;
+    let (_, minigl_probe) = probe::minigl_probe(&stream, &pixels)?;
+    let triangles = minigl_probe.triangles();
+    if !pixels.is_empty() {
+        if probe::combines_fragments(&stream) {
+            outln!(
+                "note: the stream enables blending or a logic op: Mesa's float buffer blends \
+                 with unquantized colours and has no logic op, and minigl's colour is the \
+                 fragment before blending; the two compare only where neither applies"
+            );
+        }
+        for line in probe::report_lines(
+            &probe::probe_pixels(&stream, &pixels, backend, driver)?,
+            &triangles,
+        ) {
+            outln!("{line}");
+        }
+        if minigl_probe.other_primitives() > 0 {
+            outln!(
+                "  note: minigl drew {} lines or points, which the probe does not evaluate",
+                minigl_probe.other_primitives()
+            );
+        }
+    }
+    if a.feedback {
+        outln!(
+            "minigl: {} triangles after clipping, in setup order",
+            triangles.len()
+        );
+        for line in probe::minigl_listing(&triangles) {
+            outln!("{line}");
+        }
+        let items = probe::mesa_feedback(&stream, backend, driver)?;
+        outln!(
+            "Mesa: {} primitives in feedback mode, in order",
+            items.len()
+        );
+        for line in probe::mesa_listing(&items) {
+            outln!("{line}");
+        }
+    }
+    Ok(())
 }
 
 /// Parses `WxH` or `random`.
@@ -243,6 +320,9 @@ pub fn run_command(a: &DiffArgs) -> Result<std::process::ExitCode, String> {
             if a != b {
                 outln!("  query: minigl {a} | Mesa {b}");
             }
+        }
+        if !a.probe.is_empty() || a.feedback {
+            probe_output(a, &text, file, backend, driver)?;
         }
         return Ok(if out.passed {
             std::process::ExitCode::SUCCESS
