@@ -70,6 +70,7 @@ pub mod lecture;
 pub mod math;
 pub mod matrix;
 pub mod pipeline;
+pub mod probe;
 pub mod profile;
 pub mod utility;
 
