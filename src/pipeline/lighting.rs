@@ -309,8 +309,9 @@ impl LightSetup {
                     l.position[1] - eye3[1],
                     l.position[2] - eye3[2],
                 ];
-                let r = 1.0 / dp3(d, d).sqrt();
-                ([d[0] * r, d[1] * r, d[2] * r], Some(r))
+                let len2 = dp3(d, d);
+                let r = 1.0 / len2.sqrt();
+                ([d[0] * r, d[1] * r, d[2] * r], Some((r, len2)))
             } else {
                 (l.position, None)
             };
@@ -320,10 +321,13 @@ impl LightSetup {
                 let inside = if cos_cutoff < s { 1.0 } else { 0.0 };
                 inside * lp_pow(s.abs(), exponent)
             });
-            // Distance: 1 / (k0·(r·d) + k1·d + k2·d²), d = 1/r, r = 1/|VP|.
-            if let (true, Some(r)) = (l.attenuated, inv_dist) {
-                let d = 1.0 / r;
-                let denom = dp3(l.attenuation, [r * d, d, d * d]);
+            // Distance: 1 / (k0·(r·d) + k1·d + k2·d²), r = 1/|VP|. The program forms
+            // d = RCP(RSQ(|VP|²)) and d² = d·d, which Mesa's shader optimizer rewrites
+            // (`nir_opt_algebraic`: frcp(frsq(a)) is fsqrt(a), fsqrt(a)·fsqrt(a) is |a|):
+            // d = √|VP|², d² = |VP|² itself.
+            if let (true, Some((r, len2))) = (l.attenuated, inv_dist) {
+                let d = len2.sqrt();
+                let denom = dp3(l.attenuation, [r * d, d, len2]);
                 let da = if denom > 0.0 { 1.0 / denom } else { 0.0 };
                 att = Some(match att {
                     Some(spot) => da * spot,

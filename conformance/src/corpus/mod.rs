@@ -51,6 +51,7 @@ pub const HAND_WRITTEN: &[&str] = &[
     "diff/clipper-vertices-unfused",
     "diff/clip-plane-loaded-projection",
     "diff/specular-nan-clamps-to-one",
+    "diff/attenuation-distance-sqrt",
     "diff/clip-plane-by-mesa-inverse",
     "diff/normal-matrix-of-a-rotation",
 ];
