@@ -2,7 +2,7 @@
 //! (GL 1.5 sections 2.10 and 2.14). Runs at `glVertex` time, with the state current
 //! then, so material or colour changes between vertices apply as GL says.
 
-use super::lighting::{normalize, LightSetup};
+use super::lighting::{dp3, normalize, LightSetup};
 use crate::math::{transform, Mat4};
 
 /// A vertex after the per-vertex stage, ready for primitive assembly and clipping.
@@ -53,14 +53,12 @@ pub struct VertexSetup {
 }
 
 impl VertexSetup {
-    /// Transforms the normal to eye space (GL 1.5 section 2.10.3), rescaled or normalized.
+    /// Transforms the normal to eye space (GL 1.5 section 2.10.3), rescaled or normalized:
+    /// one `DP3` per component with the inverse's columns, as Mesa's fixed-function
+    /// program does (`emit_matrix_transform_vec3`), summed in [`dp3`]'s order.
     pub fn eye_normal(&self, n: [f32; 3]) -> [f32; 3] {
         let m = &self.normal_matrix;
-        let mut e = [
-            n[0] * m[0][0] + n[1] * m[1][0] + n[2] * m[2][0],
-            n[0] * m[0][1] + n[1] * m[1][1] + n[2] * m[2][1],
-            n[0] * m[0][2] + n[1] * m[1][2] + n[2] * m[2][2],
-        ];
+        let mut e: [f32; 3] = std::array::from_fn(|i| dp3(n, [m[0][i], m[1][i], m[2][i]]));
         if self.normalize {
             e = normalize(e);
         } else if self.rescale != 1.0 {

@@ -52,6 +52,7 @@ pub const HAND_WRITTEN: &[&str] = &[
     "diff/clip-plane-loaded-projection",
     "diff/specular-nan-clamps-to-one",
     "diff/attenuation-distance-sqrt",
+    "diff/normal-transform-dp3-order",
     "diff/clip-plane-by-mesa-inverse",
     "diff/normal-matrix-of-a-rotation",
 ];
