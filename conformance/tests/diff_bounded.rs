@@ -1,6 +1,6 @@
-//! A bounded `minigl diff` run: random streams from a fixed seed through minigl and live
-//! Mesa llvmpipe, each compared EXACT (the harness's spec answer where Mesa departs from
-//! the spec). Skipped when Mesa cannot be loaded, unless `CI=true`.
+//! Bounded `minigl diff` runs: random streams from fixed seeds through minigl and live
+//! Mesa llvmpipe, at 64×64 and at 512×512, each compared EXACT (the harness's spec answer
+//! where Mesa departs from the spec). Skipped when Mesa cannot be loaded, unless `CI=true`.
 
 use minigl_conformance::diff::{self, generator::SizeChoice};
 use minigl_conformance::run::{default_jobs, probe_mesa};
@@ -21,14 +21,58 @@ const KNOWN_DIFFERENCES: &[(u64, &str)] = &[
     (223, "two-sided lighting, glFrontFace(GL_CW): glMaterial(GL_FRONT_AND_BACK) then glMaterial(GL_FRONT) of the ambient inside glBegin, then glRectf: llvmpipe lights the back face with a wrong green and blue (its per-vertex back material again; no spec answer yet)"),
 ];
 
-#[test]
-fn random_streams_from_a_fixed_seed_match_llvmpipe_exactly() {
+/// The large-window run: `minigl diff --count 200 --seed 10000 --size 512x512`, where
+/// single-precision differences of one unit in the last place become visible.
+const LARGE_STREAMS: usize = 200;
+const LARGE_SEED: u64 = 10_000;
+const LARGE_KNOWN_DIFFERENCES: &[(u64, &str)] = &[
+    (10061, "GL_LINE_SMOOTH with a quad strip drawn GL_LINE in front and filled behind: Mesa's draw pipeline runs its aaline stage and its filled triangles get the anti-aliasing shader's alpha (0)"),
+    (10093, "a lit quad strip under a rotation with a positional light: two pixels one unit apart, not yet traced"),
+];
+
+fn mesa_or_skip() -> bool {
     if let Err(e) = probe_mesa(Backend::Egl, Driver::Llvmpipe) {
         assert!(
             std::env::var("CI").as_deref() != Ok("true"),
             "CI=true and Mesa cannot be loaded: {e}"
         );
         eprintln!("skipping: Mesa is not available: {e}");
+        return false;
+    }
+    true
+}
+
+#[test]
+fn random_streams_at_512_match_llvmpipe_exactly() {
+    if !mesa_or_skip() {
+        return;
+    }
+    let options = diff::Options {
+        count: LARGE_STREAMS,
+        seed: LARGE_SEED,
+        size: SizeChoice::Fixed(512, 512),
+        driver: Driver::Llvmpipe,
+        backend: Backend::Egl,
+        keep: None,
+        jobs: default_jobs(),
+        shrink: false,
+        max_kept: 0,
+    };
+    let tally = diff::run(&options).expect("the run completes");
+    assert_eq!(tally.streams, LARGE_STREAMS);
+    let known: Vec<u64> = LARGE_KNOWN_DIFFERENCES.iter().map(|k| k.0).collect();
+    assert_eq!(
+        tally.failed_seeds,
+        known,
+        "{}: the failing seeds differ from the known differences (reproduce: minigl diff \
+         --count {LARGE_STREAMS} --seed {LARGE_SEED} --size 512x512 --keep DIR)",
+        tally.closing()
+    );
+}
+
+#[test]
+fn random_streams_from_a_fixed_seed_match_llvmpipe_exactly() {
+    if !mesa_or_skip() {
         return;
     }
     let options = diff::Options {
