@@ -42,15 +42,15 @@ fn mesa_or_skip() -> bool {
     true
 }
 
-#[test]
-fn random_streams_at_512_match_llvmpipe_exactly() {
+/// Runs `count` streams from `seed` at `size` and checks that exactly `known` fail.
+fn run_and_check(count: usize, seed: u64, size: (u32, u32), known: &[(u64, &str)]) {
     if !mesa_or_skip() {
         return;
     }
     let options = diff::Options {
-        count: LARGE_STREAMS,
-        seed: LARGE_SEED,
-        size: SizeChoice::Fixed(512, 512),
+        count,
+        seed,
+        size: SizeChoice::Fixed(size.0, size.1),
         driver: Driver::Llvmpipe,
         backend: Backend::Egl,
         keep: None,
@@ -59,41 +59,30 @@ fn random_streams_at_512_match_llvmpipe_exactly() {
         max_kept: 0,
     };
     let tally = diff::run(&options).expect("the run completes");
-    assert_eq!(tally.streams, LARGE_STREAMS);
-    let known: Vec<u64> = LARGE_KNOWN_DIFFERENCES.iter().map(|k| k.0).collect();
+    assert_eq!(tally.streams, count);
+    let known: Vec<u64> = known.iter().map(|k| k.0).collect();
     assert_eq!(
         tally.failed_seeds,
         known,
         "{}: the failing seeds differ from the known differences (reproduce: minigl diff \
-         --count {LARGE_STREAMS} --seed {LARGE_SEED} --size 512x512 --keep DIR)",
-        tally.closing()
+         --count {count} --seed {seed} --size {}x{} --keep DIR)",
+        tally.closing(),
+        size.0,
+        size.1
+    );
+}
+
+#[test]
+fn random_streams_at_512_match_llvmpipe_exactly() {
+    run_and_check(
+        LARGE_STREAMS,
+        LARGE_SEED,
+        (512, 512),
+        LARGE_KNOWN_DIFFERENCES,
     );
 }
 
 #[test]
 fn random_streams_from_a_fixed_seed_match_llvmpipe_exactly() {
-    if !mesa_or_skip() {
-        return;
-    }
-    let options = diff::Options {
-        count: STREAMS,
-        seed: SEED,
-        size: SizeChoice::Fixed(64, 64),
-        driver: Driver::Llvmpipe,
-        backend: Backend::Egl,
-        keep: None,
-        jobs: default_jobs(),
-        shrink: false,
-        max_kept: 0,
-    };
-    let tally = diff::run(&options).expect("the run completes");
-    assert_eq!(tally.streams, STREAMS);
-    let known: Vec<u64> = KNOWN_DIFFERENCES.iter().map(|k| k.0).collect();
-    assert_eq!(
-        tally.failed_seeds,
-        known,
-        "{}: the failing seeds differ from the known differences (reproduce: minigl diff \
-         --count {STREAMS} --seed {SEED} --keep DIR)",
-        tally.closing()
-    );
+    run_and_check(STREAMS, SEED, (64, 64), KNOWN_DIFFERENCES);
 }
