@@ -43,10 +43,25 @@ fn dp3_normalize(v: V3) -> V3 {
     [v[0] * r, v[1] * r, v[2] * r]
 }
 
-/// `v / |v|`, and the zero vector for a zero-length (or non-finite) input, so that a
-/// degenerate normal or light vector lights nothing instead of spreading NaN.
+/// `v / |v|` with the squared length summed left to right, as Mesa normalizes light
+/// state on the CPU (`NORMALIZE_3FV`); see [`normalize_by`].
 #[inline]
 pub fn normalize(v: V3) -> V3 {
+    normalize_by(v, dot)
+}
+
+/// `v / |v|` as the vertex program's `GL_NORMALIZE` of the normal (`DP3`, `RSQ`, `MUL`:
+/// the squared length in [`dp3`]'s order); see [`normalize_by`].
+#[inline]
+pub fn normalize_dp3(v: V3) -> V3 {
+    normalize_by(v, dp3)
+}
+
+/// `v · (1 / sqrt(v·v))` with the dot product `dot`, and the zero vector for a
+/// zero-length (or non-finite) input, so that a degenerate normal or light vector
+/// lights nothing instead of spreading NaN.
+#[inline]
+fn normalize_by(v: V3, dot: fn(V3, V3) -> f32) -> V3 {
     let len2 = dot(v, v);
     if len2 > 0.0 && len2.is_finite() {
         let inv = 1.0 / len2.sqrt();
@@ -59,7 +74,7 @@ pub fn normalize(v: V3) -> V3 {
         if !m.is_finite() {
             return [0.0; 3];
         }
-        normalize([v[0] / m, v[1] / m, v[2] / m])
+        normalize_by([v[0] / m, v[1] / m, v[2] / m], dot)
     } else {
         [0.0; 3]
     }

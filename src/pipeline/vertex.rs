@@ -2,7 +2,7 @@
 //! (GL 1.5 sections 2.10 and 2.14). Runs at `glVertex` time, with the state current
 //! then, so material or colour changes between vertices apply as GL says.
 
-use super::lighting::{dp3, normalize, LightSetup};
+use super::lighting::{dp3, normalize_dp3, LightSetup};
 use crate::math::{transform, Mat4};
 
 /// A vertex after the per-vertex stage, ready for primitive assembly and clipping.
@@ -60,7 +60,7 @@ impl VertexSetup {
         let m = &self.normal_matrix;
         let mut e: [f32; 3] = std::array::from_fn(|i| dp3(n, [m[0][i], m[1][i], m[2][i]]));
         if self.normalize {
-            e = normalize(e);
+            e = normalize_dp3(e);
         } else if self.rescale != 1.0 {
             e = e.map(|c| c * self.rescale);
         }

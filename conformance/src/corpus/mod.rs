@@ -53,6 +53,7 @@ pub const HAND_WRITTEN: &[&str] = &[
     "diff/specular-nan-clamps-to-one",
     "diff/attenuation-distance-sqrt",
     "diff/normal-transform-dp3-order",
+    "diff/normalize-dp3-order",
     "diff/clip-plane-by-mesa-inverse",
     "diff/normal-matrix-of-a-rotation",
 ];
