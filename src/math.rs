@@ -32,6 +32,14 @@ pub fn transform(m: &Mat4, v: [f32; 4]) -> [f32; 4] {
     r
 }
 
+/// The row vector `v` times `m` (`_mesa_transform_vector`): how plane equations
+/// transform by an inverse.
+pub fn row_times(v: [f32; 4], m: &Mat4) -> [f32; 4] {
+    std::array::from_fn(|c| {
+        v[0] * m[c * 4] + v[1] * m[c * 4 + 1] + v[2] * m[c * 4 + 2] + v[3] * m[c * 4 + 3]
+    })
+}
+
 /// The matrix of `glTranslate`, applied in place to `m` (`m * T`).
 pub fn translate(m: &mut Mat4, x: f32, y: f32, z: f32) {
     for i in 0..4 {

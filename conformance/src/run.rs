@@ -454,6 +454,22 @@ pub fn probe_mesa(backend: Backend, driver: Driver) -> Result<(), String> {
         .map_err(|e| e.to_string())
 }
 
+/// For tests that need live Mesa: true when it can be loaded; false (the test skips,
+/// saying why) when it cannot, unless `CI=true`, where that is a failure.
+pub fn mesa_available_or_skip(backend: Backend, driver: Driver) -> bool {
+    match probe_mesa(backend, driver) {
+        Ok(()) => true,
+        Err(e) => {
+            assert!(
+                std::env::var("CI").as_deref() != Ok("true"),
+                "CI=true and Mesa cannot be loaded: {e}"
+            );
+            eprintln!("skipping: Mesa is not available: {e}");
+            false
+        }
+    }
+}
+
 /// Cases whose live reference (Mesa llvmpipe) differs from the stored golden, or has none.
 pub fn stale_against_goldens(results: &[CaseResult], goldens: &Goldens) -> Vec<String> {
     results

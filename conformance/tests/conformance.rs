@@ -274,17 +274,7 @@ fn minigl_matches_the_goldens() {
 
 /// True when Mesa can be used; false (skip) when it cannot be loaded, unless CI=true.
 fn mesa_available() -> bool {
-    match conformance::probe_mesa(Backend::OsMesa, Driver::Llvmpipe) {
-        Ok(()) => true,
-        Err(e) => {
-            assert!(
-                std::env::var("CI").as_deref() != Ok("true"),
-                "CI=true and Mesa cannot be loaded: {e}"
-            );
-            eprintln!("skipping: Mesa is not available: {e}");
-            false
-        }
-    }
+    conformance::mesa_available_or_skip(Backend::OsMesa, Driver::Llvmpipe)
 }
 
 /// Live Mesa: EGL and OSMesa give the same image and query lines for every case, and

@@ -3,7 +3,7 @@
 //! where Mesa departs from the spec). Skipped when Mesa cannot be loaded, unless `CI=true`.
 
 use minigl_conformance::diff::{self, generator::SizeChoice};
-use minigl_conformance::run::{default_jobs, probe_mesa};
+use minigl_conformance::run::{default_jobs, mesa_available_or_skip};
 use minigl_mesa::{Backend, Driver};
 
 /// Streams and seed: `minigl diff --count 300 --seed 1` at 64×64.
@@ -30,21 +30,9 @@ const LARGE_KNOWN_DIFFERENCES: &[(u64, &str)] = &[
     (10093, "a lit quad strip under a rotation with a positional light: two pixels one unit apart, not yet traced"),
 ];
 
-fn mesa_or_skip() -> bool {
-    if let Err(e) = probe_mesa(Backend::Egl, Driver::Llvmpipe) {
-        assert!(
-            std::env::var("CI").as_deref() != Ok("true"),
-            "CI=true and Mesa cannot be loaded: {e}"
-        );
-        eprintln!("skipping: Mesa is not available: {e}");
-        return false;
-    }
-    true
-}
-
 /// Runs `count` streams from `seed` at `size` and checks that exactly `known` fail.
 fn run_and_check(count: usize, seed: u64, size: (u32, u32), known: &[(u64, &str)]) {
-    if !mesa_or_skip() {
+    if !mesa_available_or_skip(Backend::Egl, Driver::Llvmpipe) {
         return;
     }
     let options = diff::Options {

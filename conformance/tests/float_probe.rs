@@ -6,21 +6,11 @@
 use minigl::glt;
 use minigl_conformance::diff::generator::{generate, SizeChoice};
 use minigl_conformance::diff::probe;
-use minigl_conformance::run::{probe_mesa, render_mesa};
+use minigl_conformance::run::{mesa_available_or_skip, render_mesa};
 use minigl_mesa::{Backend, Driver};
 
 fn mesa_available() -> bool {
-    match probe_mesa(Backend::Egl, Driver::Llvmpipe) {
-        Ok(()) => true,
-        Err(e) => {
-            assert!(
-                std::env::var("CI").as_deref() != Ok("true"),
-                "CI=true and Mesa cannot be loaded: {e}"
-            );
-            eprintln!("skipping: Mesa is not available: {e}");
-            false
-        }
-    }
+    mesa_available_or_skip(Backend::Egl, Driver::Llvmpipe)
 }
 
 /// Generated streams at 512x512 whose float render is comparable with the RGBA8 one

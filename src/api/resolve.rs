@@ -18,13 +18,6 @@ pub const MIN_SIZE: f32 = 1.0;
 /// Largest point size and line width rasterized, as Mesa's llvmpipe (255).
 pub const MAX_SIZE: f32 = 255.0;
 
-/// The row vector `v` times `m` (`_mesa_transform_vector`).
-fn row_times(v: [f32; 4], m: &math::Mat4) -> [f32; 4] {
-    std::array::from_fn(|c| {
-        v[0] * m[c * 4] + v[1] * m[c * 4 + 1] + v[2] * m[c * 4 + 2] + v[3] * m[c * 4 + 3]
-    })
-}
-
 fn fill_mode(mode: GLenum) -> FillMode {
     match mode {
         GL_POINT => FillMode::Point,
@@ -161,7 +154,7 @@ impl Context {
                 if eye_space {
                     p
                 } else {
-                    row_times(p, proj.inverse())
+                    math::row_times(p, proj.inverse())
                 }
             })
             .collect();

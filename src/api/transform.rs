@@ -159,16 +159,9 @@ impl Context {
         let mv = self.state.modelview.last_mut().expect("stack never empty");
         mv.analyse();
         let inv = *mv.inverse();
-        let e = eq.map(|v| v as f32);
         // Row vector times inverse: e' = e M^-1.
-        let mut out = [0.0f64; 4];
-        for (col, o) in out.iter_mut().enumerate() {
-            *o = (e[0] * inv[col * 4]
-                + e[1] * inv[col * 4 + 1]
-                + e[2] * inv[col * 4 + 2]
-                + e[3] * inv[col * 4 + 3]) as f64;
-        }
-        self.state.clip_planes[i] = out;
+        let out = math::row_times(eq.map(|v| v as f32), &inv);
+        self.state.clip_planes[i] = out.map(f64::from);
         self.invalidate();
     }
 }

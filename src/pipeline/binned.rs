@@ -96,6 +96,19 @@ pub struct PhongPlanes {
     pub face: usize,
 }
 
+impl PhongPlanes {
+    /// The per-fragment shader of these planes under `lights`.
+    pub(crate) fn shader<'a>(&self, lights: &'a LightSetup) -> PhongShader<'a> {
+        PhongShader {
+            eye: self.eye,
+            normal: self.normal,
+            inv_w: self.inv_w,
+            lights,
+            face: self.face,
+        }
+    }
+}
+
 /// A filled triangle after setup: its coverage, depth plane and colour source.
 #[derive(Clone, Copy, Debug)]
 pub struct SetupTriangle {
@@ -130,13 +143,7 @@ pub fn raster_triangle<D: DepthTest, B: Blend>(
         Shaded::Reference(s) => fill_triangle::<Reference, D, B>(rows, target, cov, z, s),
         Shaded::Phong(p) => {
             if let Some(lights) = lights {
-                let shader = PhongShader {
-                    eye: p.eye,
-                    normal: p.normal,
-                    inv_w: p.inv_w,
-                    lights,
-                    face: p.face,
-                };
+                let shader = p.shader(lights);
                 fill_triangle::<PhongShader<'_>, D, B>(rows, target, cov, z, &shader);
             }
         }

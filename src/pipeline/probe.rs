@@ -18,9 +18,7 @@
 use super::binned::Shaded;
 use super::fragment::{depth_to_fixed, pack_color, Blend, DepthTest};
 use super::lighting::LightSetup;
-use super::raster::{
-    Affine, Flat, Perspective, PhongShader, Reference, RowPlane, Rows, Shader, Target,
-};
+use super::raster::{Affine, Flat, Perspective, Reference, RowPlane, Rows, Shader, Target};
 use super::setup::{Coverage, Plane};
 use super::stipple::StippleRuns;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -202,14 +200,7 @@ fn color_at(shaded: &Shaded, x: f32, fy: f32, lights: Option<&LightSetup>) -> Op
         Shaded::AffineSecondary(s) => s.color(x, fy),
         Shaded::PerspectiveSecondary(s) => s.color(x, fy),
         Shaded::Reference(s) => Reference::color(s, x, fy),
-        Shaded::Phong(p) => PhongShader {
-            eye: p.eye,
-            normal: p.normal,
-            inv_w: p.inv_w,
-            lights: lights?,
-            face: p.face,
-        }
-        .color(x, fy),
+        Shaded::Phong(p) => p.shader(lights?).color(x, fy),
         Shaded::FastFlat(c) => *c,
         Shaded::FastFixed(_) => return None,
     })
