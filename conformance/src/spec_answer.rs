@@ -32,17 +32,22 @@
 //!   before each such call (the front material is unchanged, and Mesa's vertex carries
 //!   both faces), and outside, a `glFlush` before it (GL 1.5 section 5.5: it changes
 //!   nothing drawn).
-//! - **A line loop cut twice with no vertex between.** GL 1.5 section 2.6.1: a line
-//!   loop joins every vertex to the next and the last to the first. Mesa cuts an
-//!   immediate-mode primitive where its vertex format grows (the first `glColor`,
-//!   `glNormal` or `glMaterial` of a batch, a `glVertex4` after `glVertex3`); a loop cut
-//!   carries its first and last vertices on, but a second cut before the next vertex
-//!   carries only the first (`vbo_copy_vertices` of the loop's later section), so the
-//!   loop loses the segment from its last vertex before the cuts (measured: a loop of
-//!   four vertices with `glColor3ub` and `glNormal3f` before the fourth draws three
-//!   segments). The rewrite sets the current colour and normal again right after each
-//!   `glBegin(GL_LINE_LOOP)` (unchanged values, so the format holds them from the start)
-//!   and issues the loop's vertices as `glVertex4f` with w = 1 (GL 1.5 section 2.7), so
+//! - **A line loop cut where its vertex format grows.** GL 1.5 section 2.6.1: a line
+//!   loop joins every vertex to the next and the last to the first; section 3.4.2 runs
+//!   one stipple pattern along it. Mesa cuts an immediate-mode primitive where its
+//!   vertex format grows (the first `glColor`, `glNormal` or `glMaterial` of a batch, a
+//!   `glVertex4` after `glVertex3`) and draws each piece of a loop as a strip of its own:
+//!   the stipple restarts at the cut, and a loop of two vertices cut after its second
+//!   draws the first piece and then the whole loop, three segments (measured: a
+//!   two-vertex loop under `GL_ONE_MINUS_DST_COLOR` blending ends white, not black). A
+//!   loop cut carries its first and last vertices on, but a second cut before the next
+//!   vertex carries only the first (`vbo_copy_vertices` of the loop's later section),
+//!   so the loop loses the segment from its last vertex before the cuts (measured: a
+//!   loop of four vertices with `glColor3ub` and `glNormal3f` before the fourth draws
+//!   three segments). minigl draws the whole loop once. The rewrite sets the current
+//!   colour and normal again right after each `glBegin(GL_LINE_LOOP)` (unchanged values,
+//!   so the format holds them from the start) and issues the loop's vertices as
+//!   `glVertex4f` with w = 1 (GL 1.5 section 2.7), so
 //!   the format never grows inside the loop.
 
 use minigl::gl::*;

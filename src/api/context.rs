@@ -451,7 +451,7 @@ impl Context {
     }
 
     pub(crate) fn end_impl(&mut self) {
-        let Some(_) = self.begin_mode.take() else {
+        let Some(mode) = self.begin_mode.take() else {
             self.set_error(GL_INVALID_OPERATION);
             return;
         };
@@ -459,12 +459,9 @@ impl Context {
         let end = self.imm.end(line_stipple);
         let mut verts = std::mem::take(&mut self.vertices);
         if end.loop_tail {
-            // The last piece of a cut line loop: a strip from the piece's second vertex
-            // back to the loop's first (vbo_exec_End).
-            if let Some(&first) = verts.first() {
-                verts.push(first);
-            }
-            self.draw_piece(GL_LINE_STRIP, &verts[1.min(verts.len())..]);
+            // A cut line loop kept every vertex ([`Context::apply_cut`]): it is drawn
+            // whole, one loop with one stipple pattern (GL 1.5 sections 2.6.1, 3.4.2).
+            self.draw_piece(mode, &verts);
         } else if end.merged && self.pending.is_some() {
             if let Some(p) = self.pending.as_mut() {
                 p.verts.extend_from_slice(&verts);
@@ -518,7 +515,16 @@ impl Context {
     }
 
     /// Draws the open primitive's piece as `cut` says and keeps the vertices it carries.
+    /// A line loop is not drawn in pieces: GL 1.5 section 2.6.1 joins each vertex to
+    /// the next and the last to the first, and section 3.4.2 runs one stipple pattern
+    /// along the loop. Mesa draws each piece of a cut loop as a strip of its own (the
+    /// pattern restarts there, and a loop of two vertices cut after its second gets a
+    /// third segment); the loop keeps all its vertices until `glEnd` instead.
     fn apply_cut(&mut self, cut: Cut) {
+        if self.begin_mode == Some(GL_LINE_LOOP) {
+            self.draw_pending();
+            return;
+        }
         let verts = std::mem::take(&mut self.vertices);
         let end = (cut.start + cut.count).min(verts.len());
         self.draw_piece(cut.mode, &verts[cut.start.min(end)..end]);

@@ -165,28 +165,56 @@ pub fn clip_polygon(planes: &ClipPlanes, mask: u32, poly: &mut Vec<Vertex>, edge
     }
 }
 
-/// Clips the segment `a`–`b`; `None` when nothing is left.
+/// `MAX2(a, b)` of C: `a` when it is greater, else `b` (so a NaN `b` wins).
+#[inline]
+fn c_max(a: f32, b: f32) -> f32 {
+    if a > b {
+        a
+    } else {
+        b
+    }
+}
+
+/// Clips the segment `a`–`b`; `None` when nothing is left. As Mesa's clipper does it
+/// (`do_clip_line` in `draw_pipe_clip.c`): a segment whose endpoints are both outside
+/// one plane is dropped; otherwise, for each plane of `mask` in order, the parameters
+/// `t0` (from `a`) and `t1` (from `b`) where the segment leaves the inside grow to the
+/// largest seen, the segment is dropped once `t0 + t1 >= 1` or a distance is not
+/// finite, and each endpoint outside some plane is interpolated once, from itself
+/// toward the other original endpoint.
 pub fn clip_line(
     planes: &ClipPlanes,
     mask: u32,
     a: &Vertex,
     b: &Vertex,
 ) -> Option<(Vertex, Vertex)> {
-    let (mut a, mut b) = (*a, *b);
+    let (code_a, code_b) = (planes.outcode(a), planes.outcode(b));
+    if code_a & code_b != 0 {
+        return None;
+    }
+    let (mut t0, mut t1) = (0.0f32, 0.0f32);
     for p in 0..planes.count() {
         if mask & (1 << p) == 0 {
             continue;
         }
-        let da = planes.distance(&a, p);
-        let db = planes.distance(&b, p);
-        match (da >= 0.0, db >= 0.0) {
-            (true, true) => {}
-            (false, false) => return None,
-            (true, false) => b = intersect(planes, p, &b, &a),
-            (false, true) => a = intersect(planes, p, &a, &b),
+        let da = planes.distance(a, p);
+        let db = planes.distance(b, p);
+        if !da.is_finite() || !db.is_finite() {
+            return None;
+        }
+        if db < 0.0 {
+            t1 = c_max(t1, db / (db - da));
+        }
+        if da < 0.0 {
+            t0 = c_max(t0, da / (da - db));
+        }
+        if t0 + t1 >= 1.0 {
+            return None;
         }
     }
-    Some((a, b))
+    let a2 = if code_a != 0 { lerp(a, b, t0) } else { *a };
+    let b2 = if code_b != 0 { lerp(b, a, t1) } else { *b };
+    Some((a2, b2))
 }
 
 #[cfg(test)]

@@ -56,6 +56,9 @@ pub const HAND_WRITTEN: &[&str] = &[
     "diff/normalize-dp3-order",
     "diff/clip-plane-by-mesa-inverse",
     "diff/normal-matrix-of-a-rotation",
+    "diff/line-loop-cut-one-stipple",
+    "diff/line-loop-two-vertices-cut",
+    "diff/clip-line-parametric",
 ];
 
 /// One generated stream.
