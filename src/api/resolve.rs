@@ -9,7 +9,7 @@ use crate::pipeline::fragment::{
     blend_color_to_u8, color_to_unorm8, color_write_mask, AlphaTest, BlendEq, BlendFunc, ColorOp,
     Equation, Factor, FragmentOps, Ops,
 };
-use crate::pipeline::lighting::LightSetup;
+use crate::pipeline::lighting::{LightSetup, LightSpace};
 use crate::pipeline::vertex::VertexSetup;
 use crate::pipeline::{DepthMode, DrawState, FillMode, Shading};
 
@@ -55,7 +55,24 @@ impl Context {
         };
         let lit = st.lighting.enabled;
         let per_fragment = st.shade_model == GL_PHONG_WIN && lit;
-        let lighting = lit.then(|| LightSetup::new(&st.lighting, &st.lighting.material));
+        let object_space = lit
+            && !per_fragment
+            && LightSpace::object_space_for(
+                &st.lighting,
+                st.modelview_matrix().is_length_preserving(),
+            );
+        let (normal_matrix, rescale, space) = if object_space {
+            // Object space: the normal as given (Mesa's program reads the attribute, or
+            // multiplies it by a scale that is exactly 1 for such a matrix).
+            let space = LightSpace::Object {
+                inverse: st.modelview_matrix().inverse(),
+                modelview: st.modelview(),
+            };
+            (None, 1.0, space)
+        } else {
+            (Some(normal_matrix), rescale, LightSpace::Eye)
+        };
+        let lighting = lit.then(|| LightSetup::new_in(&st.lighting, &st.lighting.material, space));
         VertexSetup {
             modelview: mv,
             mvp,

@@ -239,24 +239,92 @@ fn mul3(a: [f32; 4], b: [f32; 4]) -> V3 {
     [a[0] * b[0], a[1] * b[1], a[2] * b[2]]
 }
 
+/// The space the lighting equation is evaluated in.
+#[derive(Clone, Copy, Debug)]
+pub enum LightSpace<'a> {
+    /// Eye coordinates (GL 1.5 section 2.14.1).
+    Eye,
+    /// Object coordinates, as Mesa lights when nothing needs eye coordinates
+    /// (`_mesa_update_tnl_spaces`: every light directional without a spot cone, no local
+    /// viewer, no separate specular colour, a modelview matrix known to keep lengths).
+    /// The normal is taken as given; light directions are brought back by the
+    /// modelview's `inverse` (`compute_light_positions`: `TRANSFORM_POINT`), and the
+    /// viewer's direction (0, 0, 1) by the `modelview` itself (`TRANSFORM_NORMAL`).
+    /// The same answer as eye space, but rounded differently.
+    Object {
+        /// The modelview matrix's inverse (column-major), as Mesa computes it.
+        inverse: &'a [f32; 16],
+        /// The modelview matrix (column-major).
+        modelview: &'a [f32; 16],
+    },
+}
+
+impl LightSpace<'_> {
+    /// Whether Mesa lights in object space for `state` under a modelview matrix that
+    /// is (`length_preserving`) or is not known to keep lengths.
+    pub fn object_space_for(state: &LightingState, length_preserving: bool) -> bool {
+        length_preserving
+            && !state.local_viewer
+            && !state.separate_specular
+            && state.specular_vector != SpecularVector::Reflection
+            && state
+                .lights
+                .iter()
+                .filter(|l| l.enabled)
+                .all(|l| l.position[3] == 0.0 && l.spot_cutoff == 180.0)
+    }
+}
+
 impl LightSetup {
-    /// Resolves `state` with `material` (front, back) for drawing.
+    /// Resolves `state` with `material` (front, back) for drawing in eye space.
     pub fn new(state: &LightingState, material: &[MaterialState; 2]) -> LightSetup {
+        LightSetup::new_in(state, material, LightSpace::Eye)
+    }
+
+    /// Resolves `state` with `material` (front, back) for drawing in `space`.
+    pub fn new_in(
+        state: &LightingState,
+        material: &[MaterialState; 2],
+        space: LightSpace<'_>,
+    ) -> LightSetup {
         let mut lights = Vec::new();
+        // The viewer's direction: +z in eye space.
+        let eye_z = match space {
+            LightSpace::Eye => [0.0, 0.0, 1.0],
+            LightSpace::Object { modelview: m, .. } => [
+                0.0 * m[0] + 0.0 * m[1] + m[2],
+                0.0 * m[4] + 0.0 * m[5] + m[6],
+                0.0 * m[8] + 0.0 * m[9] + m[10],
+            ],
+        };
         for l in state.lights.iter().filter(|l| l.enabled) {
             let positional = l.position[3] != 0.0;
+            let l_position = match space {
+                LightSpace::Eye => l.position,
+                LightSpace::Object { inverse, .. } => crate::math::transform(inverse, l.position),
+            };
             let position = if positional {
                 // Mesa divides by w as a multiplication by its reciprocal (light.c).
-                let w = 1.0 / l.position[3];
-                [l.position[0] * w, l.position[1] * w, l.position[2] * w]
+                let w = 1.0 / l_position[3];
+                [l_position[0] * w, l_position[1] * w, l_position[2] * w]
             } else {
-                normalize([l.position[0], l.position[1], l.position[2]])
+                normalize([l_position[0], l_position[1], l_position[2]])
             };
             let spot = (l.spot_cutoff != 180.0).then(|| {
                 let cos_cutoff = (l.spot_cutoff as f64 * std::f64::consts::PI / 180.0).cos() as f32;
-                (normalize(l.spot_direction), cos_cutoff, l.spot_exponent)
+                // Normalized twice, as `compute_light_positions` does (once when it
+                // copies the direction, once after): the second can move the last bit.
+                (
+                    normalize(normalize(l.spot_direction)),
+                    cos_cutoff,
+                    l.spot_exponent,
+                )
             });
-            let half_inf = normalize([position[0], position[1], position[2] + 1.0]);
+            let half_inf = normalize([
+                position[0] + eye_z[0],
+                position[1] + eye_z[1],
+                position[2] + eye_z[2],
+            ]);
             lights.push(ActiveLight {
                 position,
                 positional,
@@ -534,6 +602,45 @@ mod tests {
         let setup = LightSetup::new(&st, &st.material);
         let lit = setup.shade([0.0, 0.0, -1.0, 1.0], [0.0, 0.0, 1.0], 0, false);
         assert!((lit.primary[0] - 0.8).abs() < 1e-6);
+    }
+
+    #[test]
+    fn object_space_only_when_nothing_needs_eye_coordinates() {
+        let mut st = State::new(1, 1).lighting;
+        st.lights[0].enabled = true;
+        st.lights[0].position = [0.3, 0.4, 0.5, 0.0];
+        assert!(LightSpace::object_space_for(&st, true));
+        assert!(!LightSpace::object_space_for(&st, false));
+        for change in 0..4 {
+            let mut s = st.clone();
+            match change {
+                0 => s.lights[0].position[3] = 1.0,
+                1 => s.lights[0].spot_cutoff = 45.0,
+                2 => s.local_viewer = true,
+                _ => s.separate_specular = true,
+            }
+            assert!(!LightSpace::object_space_for(&s, true), "change {change}");
+        }
+        // A rotation about z by 90 degrees: the light's direction comes back through the
+        // inverse, so object space lights a rotated normal as eye space lights the normal.
+        let m: [f32; 16] = [
+            0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+        ];
+        let inv: [f32; 16] = [
+            0.0, -1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+        ];
+        let eye = LightSetup::new(&st, &st.material).shade([0.0; 4], [1.0, 0.0, 0.0], 0, false);
+        let object = LightSetup::new_in(
+            &st,
+            &st.material,
+            LightSpace::Object {
+                inverse: &inv,
+                modelview: &m,
+            },
+        )
+        .shade([0.0; 4], [0.0, -1.0, 0.0], 0, false);
+        assert_eq!(eye, object);
+        assert!(eye.primary[0] > 0.2, "{eye:?}");
     }
 
     #[test]

@@ -34,8 +34,10 @@ pub struct VertexSetup {
     pub modelview: Mat4,
     /// Projection * modelview, multiplied in single precision as Mesa does.
     pub mvp: Mat4,
-    /// Inverse transpose of the modelview's upper 3×3 (row-major rows of the inverse), for normals.
-    pub normal_matrix: [[f32; 3]; 3],
+    /// Inverse transpose of the modelview's upper 3×3 (row-major rows of the inverse), for
+    /// normals; `None` when lighting happens in object space and takes the normal as given
+    /// (`lighting::LightSpace::Object`).
+    pub normal_matrix: Option<[[f32; 3]; 3]>,
     /// `GL_RESCALE_NORMAL` factor (1 when disabled), GL 1.5 section 2.10.3.
     pub rescale: f32,
     /// `GL_NORMALIZE`.
@@ -57,8 +59,10 @@ impl VertexSetup {
     /// one `DP3` per component with the inverse's columns, as Mesa's fixed-function
     /// program does (`emit_matrix_transform_vec3`), summed in [`dp3`]'s order.
     pub fn eye_normal(&self, n: [f32; 3]) -> [f32; 3] {
-        let m = &self.normal_matrix;
-        let mut e: [f32; 3] = std::array::from_fn(|i| dp3(n, [m[0][i], m[1][i], m[2][i]]));
+        let mut e = match &self.normal_matrix {
+            Some(m) => std::array::from_fn(|i| dp3(n, [m[0][i], m[1][i], m[2][i]])),
+            None => n,
+        };
         if self.normalize {
             e = normalize_dp3(e);
         } else if self.rescale != 1.0 {

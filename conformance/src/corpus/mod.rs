@@ -59,6 +59,9 @@ pub const HAND_WRITTEN: &[&str] = &[
     "diff/line-loop-cut-one-stipple",
     "diff/line-loop-two-vertices-cut",
     "diff/clip-line-parametric",
+    "diff/spot-direction-normalized-twice",
+    "diff/lighting-rotation-three-lights",
+    "diff/lighting-object-space",
 ];
 
 /// One generated stream.
