@@ -16,7 +16,6 @@ const SEED: u64 = 1;
 /// list, and its shrunk stream becomes a corpus case). Changing the generator changes
 /// the streams: the list is then measured again.
 const KNOWN_DIFFERENCES: &[(u64, &str)] = &[
-    (155, "colour material of the specular with separate specular colour on lines"),
     (160, "a flat quad strip then a smooth polygon with GL_LINE_SMOOTH on (Mesa's draw pipeline with its aaline and flatshade stages): Mesa fills part of the polygon flat"),
     (223, "two-sided lighting, glFrontFace(GL_CW): glMaterial(GL_FRONT_AND_BACK) then glMaterial(GL_FRONT) of the ambient inside glBegin, then glRectf: llvmpipe lights the back face with a wrong green and blue (its per-vertex back material again; no spec answer yet)"),
 ];

@@ -42,8 +42,23 @@ pub struct WinVertex {
     pub y_down: f32,
     /// 1 / clip w (perspective-correct interpolation).
     pub inv_w: f32,
-    /// RGBA.
+    /// RGBA (the primary colour).
     pub color: [f32; 4],
+    /// The secondary colour (`GL_SEPARATE_SPECULAR_COLOR`; zero otherwise), interpolated
+    /// apart from the primary and added per fragment (GL 1.5 section 3.9).
+    pub secondary: [f32; 3],
+}
+
+impl WinVertex {
+    /// The primary and secondary colours summed, as a fragment at this vertex has them.
+    pub fn total_color(&self) -> [f32; 4] {
+        let (c, s) = (self.color, self.secondary);
+        if s == [0.0; 3] {
+            return c;
+        }
+        let cl = |x: f32| x.min(1.0);
+        [cl(c[0] + s[0]), cl(c[1] + s[1]), cl(c[2] + s[2]), c[3]]
+    }
 }
 
 /// Largest window-coordinate magnitude considered; clipped primitives stay far inside,
@@ -399,6 +414,17 @@ pub fn draw_line<D: DepthTest, B: Blend>(
         }
         None => std::array::from_fn(|i| plane(a.color[i], b.color[i])),
     };
+    // The secondary colour's planes, when there is one (a zero secondary adds nothing).
+    let secondary: Option<[LinePlane; 3]> = match flat {
+        Some(_) => None,
+        None if a.secondary == [0.0; 3] && b.secondary == [0.0; 3] => None,
+        None if perspective => Some(std::array::from_fn(|i| {
+            plane(a.secondary[i] * a.inv_w, b.secondary[i] * b.inv_w)
+        })),
+        None => Some(std::array::from_fn(|i| {
+            plane(a.secondary[i], b.secondary[i])
+        })),
+    };
     let inv_w = (flat.is_none() && perspective).then(|| plane(a.inv_w, b.inv_w));
 
     let width_px = fb.width as usize;
@@ -412,10 +438,27 @@ pub fn draw_line<D: DepthTest, B: Blend>(
                 Some(c) => c,
                 None => {
                     let c = colors.map(|p| p.at(fx, fy));
-                    match inv_w {
-                        Some(w) => {
-                            let r = 1.0 / w.at(fx, fy);
-                            c.map(|v| v * r)
+                    let r = inv_w.map(|w| 1.0 / w.at(fx, fy));
+                    let c = match r {
+                        Some(r) => c.map(|v| v * r),
+                        None => c,
+                    };
+                    match &secondary {
+                        // The fragment shader adds the secondary colour to the primary,
+                        // each interpolated and clamped (as `raster::WithSecondary`).
+                        Some(sp) => {
+                            let s = sp.map(|p| p.at(fx, fy));
+                            let s = match r {
+                                Some(r) => s.map(|v| v * r),
+                                None => s,
+                            };
+                            let k = |v: f32| if v >= 0.0 { v.min(1.0) } else { 0.0 };
+                            [
+                                k(c[0]) + k(s[0]),
+                                k(c[1]) + k(s[1]),
+                                k(c[2]) + k(s[2]),
+                                c[3],
+                            ]
                         }
                         None => c,
                     }
@@ -463,7 +506,7 @@ pub fn draw_point<D: DepthTest, B: Blend>(
                 target,
                 y as usize * width_px + x as usize,
                 v.pos[2],
-                v.color,
+                v.total_color(),
             );
         }
     }

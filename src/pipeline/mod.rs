@@ -180,7 +180,12 @@ impl DrawState {
             y_down,
             line_pos,
             inv_w,
-            color: color_of(v, face, self.separate_specular),
+            color: v.color[face],
+            secondary: if self.separate_specular {
+                v.spec[face]
+            } else {
+                [0.0; 3]
+            },
         }
     }
 
@@ -797,7 +802,9 @@ impl<'a, D: DepthTest + 'static, B: Blend + Send + Sync + 'static> Drawer<'a, D,
                     let mut w = ds.window(emitted[i], color_face);
                     w.pos[2] = offset_z(w.pos[2]);
                     if let Some(c) = flat {
+                        // The provoking vertex's colours, summed already.
                         w.color = c;
+                        w.secondary = [0.0; 3];
                     }
                     self.point(&w);
                 }

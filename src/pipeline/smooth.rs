@@ -50,7 +50,7 @@ fn vertex(v: &WinVertex, dx: f32, dy: f32, attr: [f32; 4]) -> AaVertex {
         y_down: v.line_pos[1] + dy,
         z: v.pos[2],
         inv_w: v.inv_w,
-        color: v.color,
+        color: v.total_color(),
         attr,
     }
 }
@@ -220,6 +220,7 @@ mod tests {
             y_down: y,
             inv_w: 1.0,
             color: [1.0; 4],
+            secondary: [0.0; 3],
         }
     }
 

@@ -49,6 +49,7 @@ pub fn interpolate(a: &WinVertex, b: &WinVertex, t: f32) -> WinVertex {
         y_down: lerp(a.y_down, b.y_down, t),
         inv_w: lerp(a.inv_w, b.inv_w, t),
         color: std::array::from_fn(|i| lerp(a.color[i], b.color[i], t)),
+        secondary: std::array::from_fn(|i| lerp(a.secondary[i], b.secondary[i], t)),
     }
 }
 
@@ -194,6 +195,7 @@ mod tests {
             y_down: y,
             inv_w: 1.0,
             color: [1.0; 4],
+            secondary: [0.0; 3],
         }
     }
 

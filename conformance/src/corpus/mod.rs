@@ -62,6 +62,7 @@ pub const HAND_WRITTEN: &[&str] = &[
     "diff/spot-direction-normalized-twice",
     "diff/lighting-rotation-three-lights",
     "diff/lighting-object-space",
+    "diff/line-secondary-color-per-fragment",
 ];
 
 /// One generated stream.
