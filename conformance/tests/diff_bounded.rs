@@ -26,7 +26,6 @@ const LARGE_STREAMS: usize = 200;
 const LARGE_SEED: u64 = 10_000;
 const LARGE_KNOWN_DIFFERENCES: &[(u64, &str)] = &[
     (10061, "GL_LINE_SMOOTH with a quad strip drawn GL_LINE in front and filled behind: Mesa's draw pipeline runs its aaline stage and its filled triangles get the anti-aliasing shader's alpha (0)"),
-    (10093, "a lit quad strip under a rotation with a positional light: two pixels one unit apart, not yet traced"),
 ];
 
 /// Runs `count` streams from `seed` at `size` and checks that exactly `known` fail.

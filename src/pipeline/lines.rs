@@ -444,21 +444,15 @@ pub fn draw_line<D: DepthTest, B: Blend>(
                         None => c,
                     };
                     match &secondary {
-                        // The fragment shader adds the secondary colour to the primary,
-                        // each interpolated and clamped (as `raster::WithSecondary`).
+                        // The fragment shader adds the interpolated secondary colour to
+                        // the primary, unclamped (as `raster::WithSecondary`).
                         Some(sp) => {
                             let s = sp.map(|p| p.at(fx, fy));
                             let s = match r {
                                 Some(r) => s.map(|v| v * r),
                                 None => s,
                             };
-                            let k = |v: f32| if v >= 0.0 { v.min(1.0) } else { 0.0 };
-                            [
-                                k(c[0]) + k(s[0]),
-                                k(c[1]) + k(s[1]),
-                                k(c[2]) + k(s[2]),
-                                c[3],
-                            ]
+                            [c[0] + s[0], c[1] + s[1], c[2] + s[2], c[3]]
                         }
                         None => c,
                     }

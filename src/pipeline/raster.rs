@@ -346,15 +346,11 @@ pub struct WithSecondary<S> {
 impl<S: Shader> Shader for WithSecondary<S> {
     #[inline(always)]
     fn color(&self, x: f32, y: f32) -> [f32; 4] {
+        // The fixed-function fragment program's `ADD` of the two interpolated inputs,
+        // unclamped (the colour is clamped once, when it is written).
         let p = self.primary.color(x, y);
         let s = self.secondary.color(x, y);
-        let c = |v: f32| if v >= 0.0 { v.min(1.0) } else { 0.0 };
-        [
-            c(p[0]) + c(s[0]),
-            c(p[1]) + c(s[1]),
-            c(p[2]) + c(s[2]),
-            p[3],
-        ]
+        [p[0] + s[0], p[1] + s[1], p[2] + s[2], p[3]]
     }
 }
 

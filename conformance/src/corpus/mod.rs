@@ -63,6 +63,7 @@ pub const HAND_WRITTEN: &[&str] = &[
     "diff/lighting-rotation-three-lights",
     "diff/lighting-object-space",
     "diff/line-secondary-color-per-fragment",
+    "diff/unfilled-secondary-color-unclamped-sum",
 ];
 
 /// One generated stream.
