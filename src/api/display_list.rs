@@ -160,6 +160,12 @@ impl Context {
         self.lists.lists.insert(c.name, Arc::new(c.calls));
     }
 
+    /// Whether calls run straight from the application: no list is being compiled or
+    /// executed.
+    pub(crate) fn immediate(&self) -> bool {
+        self.lists.compiling.is_none() && self.lists.depth == 0
+    }
+
     /// Executes list `name` (nothing when it is not defined or nesting is too deep).
     pub(crate) fn call_list_impl(&mut self, name: u32) {
         if self.lists.depth >= MAX_LIST_NESTING {

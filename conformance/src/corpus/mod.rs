@@ -64,6 +64,7 @@ pub const HAND_WRITTEN: &[&str] = &[
     "diff/lighting-object-space",
     "diff/line-secondary-color-per-fragment",
     "diff/unfilled-secondary-color-unclamped-sum",
+    "diff/polygon-after-loop-format",
 ];
 
 /// One generated stream.
