@@ -15,8 +15,10 @@
 //!   `LIT` path, whose exponent is then `n·VP` instead of 0, so the specular factor is
 //!   `(n·VP)^(n·VP)`. Mesa decides "shininess is zero" from the current material unless
 //!   the shininess is a per-vertex attribute, so the rewrite issues the current
-//!   (zero) front shininess again right after each `glBegin`: the value is unchanged,
-//!   and Mesa evaluates the general `LIT` with exponent 0, the spec's answer.
+//!   (zero) front shininess again right after each `glBegin` (a `glRect` is written
+//!   out as the `glBegin(GL_QUADS)` and vertices section 2.9 defines it by): the value
+//!   is unchanged, and Mesa evaluates the general `LIT` with exponent 0, the spec's
+//!   answer.
 //! - **A back material in the immediate-mode vertex without its front twin.** GL 1.5
 //!   section 2.14.3: `glMaterial` between `glBegin` and `glEnd` sets the named face's
 //!   parameter for the vertices that follow. Mesa keeps such a value as a vertex
@@ -134,12 +136,18 @@ pub fn for_mesa(stream: &Stream) -> Cow<'_, Stream> {
     let mut compiling = false;
     let mut out: Vec<Call> = Vec::with_capacity(stream.calls.len());
     let mut changed = false;
+    let mut inside = false;
     for c in &stream.calls {
         out.push(c.clone());
         let name = c.func.name;
         if compiling {
             compiling = name != "glEndList";
             continue;
+        }
+        match name {
+            "glBegin" => inside = true,
+            "glEnd" => inside = false,
+            _ => {}
         }
         match name {
             "glNewList" => compiling = int(c, 1) == Some(GL_COMPILE as i64),
@@ -197,6 +205,15 @@ pub fn for_mesa(stream: &Stream) -> Cow<'_, Stream> {
                     t = saved;
                 }
             }
+            name if name.starts_with("glRect") && !inside && t.zero_shininess_departure() => {
+                // GL 1.5 section 2.9: glRect is glBegin(GL_QUADS), four glVertex2f, glEnd;
+                // expanded, it takes the per-vertex shininess like any glBegin.
+                if let Some(expanded) = rect_as_quad(c) {
+                    out.pop();
+                    out.extend(expanded);
+                    changed = true;
+                }
+            }
             "glBegin" if t.zero_shininess_departure() => {
                 let zero = vec![
                     Arg::Int(GL_FRONT as i64),
@@ -234,6 +251,40 @@ pub fn for_mesa(stream: &Stream) -> Cow<'_, Stream> {
     } else {
         Cow::Borrowed(stream)
     }
+}
+
+/// `glRect*(x1, y1, x2, y2)` at `c` as the calls GL 1.5 section 2.9 defines it by, with
+/// the zero front shininess right after `glBegin` (the corners as `GLfloat`, as Mesa
+/// converts them); `None` when the arguments are not four numbers or two pairs.
+fn rect_as_quad(c: &Call) -> Option<Vec<Call>> {
+    let num = |a: &Arg| match a {
+        Arg::Int(v) => Some(*v as f32),
+        Arg::Float(v) => Some(*v as f32),
+        _ => None,
+    };
+    let v: Vec<f32> = match c.args.as_slice() {
+        [Arg::Array(a), Arg::Array(b)] if a.len() == 2 && b.len() == 2 => {
+            vec![a[0] as f32, a[1] as f32, b[0] as f32, b[1] as f32]
+        }
+        args if args.len() == 4 => args.iter().map(num).collect::<Option<_>>()?,
+        _ => return None,
+    };
+    let f = |x: f32| Arg::Float(f64::from(x));
+    let mut out = vec![call_at("glBegin", vec![Arg::Int(i64::from(GL_QUADS))], c)?];
+    out.push(call_at(
+        "glMaterialf",
+        vec![
+            Arg::Int(i64::from(GL_FRONT)),
+            Arg::Int(i64::from(GL_SHININESS)),
+            Arg::Float(0.0),
+        ],
+        c,
+    )?);
+    for (x, y) in [(v[0], v[1]), (v[2], v[1]), (v[2], v[3]), (v[0], v[3])] {
+        out.push(call_at("glVertex2f", vec![f(x), f(y)], c)?);
+    }
+    out.push(call_at("glEnd", vec![], c)?);
+    Some(out)
 }
 
 fn is_material(name: &str) -> bool {
@@ -413,6 +464,47 @@ mod tests {
                 "glVertex2f",
                 "glEnd"
             ]
+        );
+    }
+
+    #[test]
+    fn a_rect_under_the_zero_shininess_departure_is_written_out_with_the_shininess() {
+        let text = "glEnable GL_LIGHTING\nglEnable GL_LIGHT0\n\
+                    glLightf GL_LIGHT0 GL_QUADRATIC_ATTENUATION 0.2\n\
+                    glRecti 1 2 3 4\nglBegin GL_POINTS\nglRectf 0 0 1 1\nglEnd\n";
+        let s = glt::parse(text, "t").unwrap();
+        let r = for_mesa(&s);
+        assert_eq!(
+            names(&r),
+            [
+                "glEnable",
+                "glEnable",
+                "glLightf",
+                "glBegin",
+                "glMaterialf",
+                "glVertex2f",
+                "glVertex2f",
+                "glVertex2f",
+                "glVertex2f",
+                "glEnd",
+                "glBegin",
+                "glMaterialf",
+                // Inside glBegin a glRect is an error, and stays as it is.
+                "glRectf",
+                "glEnd"
+            ]
+        );
+        let corners: Vec<String> = r.calls[5..9]
+            .iter()
+            .map(|c| format!("{:?}", c.args))
+            .collect();
+        assert_eq!(
+            corners[0],
+            format!("{:?}", vec![Arg::Float(1.0), Arg::Float(2.0)])
+        );
+        assert_eq!(
+            corners[2],
+            format!("{:?}", vec![Arg::Float(3.0), Arg::Float(4.0)])
         );
     }
 

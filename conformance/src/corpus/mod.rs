@@ -65,6 +65,7 @@ pub const HAND_WRITTEN: &[&str] = &[
     "diff/line-secondary-color-per-fragment",
     "diff/unfilled-secondary-color-unclamped-sum",
     "diff/polygon-after-loop-format",
+    "diff/rect-zero-shininess-attenuated",
 ];
 
 /// One generated stream.
