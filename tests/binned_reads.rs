@@ -19,6 +19,7 @@ fn triangle(gl: &mut Context, color: [f32; 3], x: f32) {
 fn context(threads: usize) -> Context {
     let mut gl = Context::new(N, N).unwrap();
     gl.set_threads(threads);
+    gl.set_parallel_min_pixels(0);
     gl.clear_color(0.0, 0.0, 0.0, 1.0);
     gl.clear(GL_COLOR_BUFFER_BIT);
     gl

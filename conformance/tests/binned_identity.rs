@@ -26,6 +26,8 @@ fn replay(text: &str, threads: usize, shift: u32, at_once: bool) -> Frame {
     ctx.set_threads(threads);
     ctx.set_tile_rows_shift(shift);
     ctx.set_deferred_rendering(!at_once);
+    // Small frames too go through the threads.
+    ctx.set_parallel_min_pixels(0);
     let mut lines = Vec::new();
     for call in &stream.calls {
         if let Some(line) = glt::replay_call(call, &mut ctx) {

@@ -305,6 +305,12 @@ impl Context {
         self.fb.set_deferred(deferred);
     }
 
+    /// Sets the fewest pixels a flush must cover to use the rasterizer threads
+    /// ([`crate::pipeline::binned::PARALLEL_MIN_PIXELS`] by default; 0: always).
+    pub fn set_parallel_min_pixels(&mut self, pixels: u64) {
+        self.fb.set_parallel_min_pixels(pixels);
+    }
+
     /// Rows per rasterizer tile, as a shift (see [`crate::pipeline::binned`]).
     pub fn tile_rows_shift(&self) -> u32 {
         self.fb.tile_rows_shift()

@@ -40,6 +40,11 @@ pub const MAX_TILE_ROWS_SHIFT: u32 = 14;
 /// Bytes of recorded triangles and bin entries at which the tiles are flushed.
 pub const BIN_MEMORY_LIMIT: usize = 16 << 20;
 
+/// Fewest pixels (of the recorded triangles' and clears' boxes) for which a flush is
+/// spread over the rasterizer threads: below it, waking them costs more than they
+/// save, and the calling thread rasterizes every tile.
+pub const PARALLEL_MIN_PIXELS: u64 = 1 << 15;
+
 /// How a set-up triangle's fragments get their colour (the shaders of
 /// [`super::raster`] and [`super::fast`], as triangle setup chose them).
 #[derive(Clone, Copy, Debug)]
@@ -257,6 +262,10 @@ pub struct Binned {
     bins: Vec<Vec<Entry>>,
     /// Bytes recorded since the last flush (triangles and bin entries).
     bytes: usize,
+    /// Pixels of the boxes recorded since the last flush (up to `parallel_min`).
+    work: u64,
+    /// Fewest pixels for which a flush uses the threads ([`PARALLEL_MIN_PIXELS`]).
+    parallel_min: u64,
     /// Rows per tile, as a shift.
     shift: u32,
     /// Rasterizer threads.
@@ -286,6 +295,8 @@ impl Binned {
             cmds: Vec::new(),
             bins: Vec::new(),
             bytes: 0,
+            work: 0,
+            parallel_min: PARALLEL_MIN_PIXELS,
             shift: TILE_ROWS_SHIFT,
             threads: 1,
             at_once: false,
@@ -337,6 +348,12 @@ impl Binned {
         self.threads = threads.clamp(1, super::pool::MAX_THREADS);
     }
 
+    /// Sets the fewest pixels (of recorded boxes) for which a flush uses the threads
+    /// ([`PARALLEL_MIN_PIXELS`] by default; 0: always, as tests of the threads want).
+    pub fn set_parallel_min_pixels(&mut self, pixels: u64) {
+        self.parallel_min = pixels;
+    }
+
     /// Whether filled triangles are recorded and binned (the default).
     pub fn deferred(&self) -> bool {
         !self.at_once
@@ -378,6 +395,7 @@ impl Binned {
         }
         let cmd = self.cmds.len() as u32;
         self.bin(cmd, 0, y0, y1 - 1);
+        self.add_work(x1 - x0, y1 - y0);
         self.cmds.push(Arc::new(clear));
         self.check_memory();
     }
@@ -390,6 +408,13 @@ impl Binned {
             self.bins[t as usize].push(Entry { cmd, prim });
         }
         self.bytes += (t1 - t0 + 1).max(0) as usize * std::mem::size_of::<Entry>();
+    }
+
+    /// Counts a box of `w` × `h` pixels toward [`PARALLEL_MIN_PIXELS`].
+    fn add_work(&mut self, w: i64, h: i64) {
+        if self.work < self.parallel_min {
+            self.work += (w.max(0) as u64).saturating_mul(h.max(0) as u64);
+        }
     }
 
     fn check_memory(&mut self) {
@@ -416,7 +441,12 @@ impl Binned {
             .filter(|(i, _)| bins.get(*i).is_some_and(|b| !b.is_empty()))
             .map(|(i, (c, d))| (i, Rows::new(width, i * rows, c, d)))
             .collect();
-        super::pool::run(self.threads, tiles, |(i, mut rows)| {
+        let threads = if self.work >= self.parallel_min {
+            self.threads
+        } else {
+            1
+        };
+        super::pool::run(threads, tiles, |(i, mut rows)| {
             raster_tile(cmds, &bins[i], &mut rows);
         });
         self.cmds.clear();
@@ -424,6 +454,7 @@ impl Binned {
             b.clear();
         }
         self.bytes = 0;
+        self.work = 0;
     }
 
     /// A recorder for the triangles of one draw with fragment state `target` (and
@@ -473,6 +504,8 @@ impl<D: DepthTest + 'static, B: Blend + Send + Sync + 'static> Recorder<'_, D, B
         let cmd = self.binned.cmds.len() as u32;
         let prim = self.draw.tris.len() as u32;
         self.binned.bin(cmd, prim, tri.cov.y0, tri.cov.y1);
+        let c = &tri.cov;
+        self.binned.add_work(c.x1 - c.x0 + 1, c.y1 - c.y0 + 1);
         self.draw.tris.push(tri);
         self.binned.bytes += std::mem::size_of::<SetupTriangle>();
         if self.binned.bytes >= BIN_MEMORY_LIMIT {
