@@ -59,6 +59,15 @@ pub fn render_mesa(
     backend: Backend,
     driver: Driver,
 ) -> Result<Rendered, MesaError> {
+    if driver == Driver::Softpipe {
+        if let Some(line) = softpipe_crash(stream) {
+            return Err(MesaError::DriverCrash {
+                driver,
+                line,
+                detail: SOFTPIPE_SMOOTH_CRASH.to_string(),
+            });
+        }
+    }
     let mut ctx = MesaContext::new(MesaOptions::new(
         backend,
         driver,
@@ -72,6 +81,51 @@ pub fn render_mesa(
         image: image_from_bottom_up(stream.width, stream.height, &rgba),
         queries,
     })
+}
+
+/// What Mesa 22.3's softpipe does with [`softpipe_crash`]'s draws.
+const SOFTPIPE_SMOOTH_CRASH: &str =
+    "smooth points (lines) with one face drawn as points (lines) and the \
+other filled: the draw module's anti-aliasing stage binds its fragment shader for the filled \
+triangles too, and softpipe's shader then reads past its inputs (segmentation fault)";
+
+/// The line of the first draw of `stream` on which softpipe crashes the process: a
+/// polygon primitive with `GL_POINT_SMOOTH` (`GL_LINE_SMOOTH`) on, one face in
+/// `GL_POINT` (`GL_LINE`) mode and the other filled, neither culled (measured: a
+/// four-vertex quad strip so drawn is enough). The state is minigl's, the calls run
+/// on a small minigl context alongside; display lists are followed as minigl runs them.
+pub fn softpipe_crash(stream: &Stream) -> Option<usize> {
+    use minigl::gl::*;
+    if !stream.calls.iter().any(|c| c.func.name == "glEnable") {
+        return None;
+    }
+    let mut ctx = minigl::Context::new(1, 1).ok()?;
+    for c in &stream.calls {
+        let name = c.func.name;
+        let polygons = match name {
+            "glBegin" => {
+                matches!(c.args.first(), Some(Arg::Int(m)) if *m >= i64::from(GL_TRIANGLES))
+            }
+            _ => name.starts_with("glRect") || name == "glCallList" || name == "glCallLists",
+        };
+        if polygons && !ctx.inside_begin_end_state() {
+            let st = ctx.state();
+            let culled = |face: u32| {
+                st.cull_enabled && (st.cull_mode == face || st.cull_mode == GL_FRONT_AND_BACK)
+            };
+            let modes: Vec<u32> = [(0, GL_FRONT), (1, GL_BACK)]
+                .iter()
+                .filter(|(_, f)| !culled(*f))
+                .map(|(i, _)| st.polygon_mode[*i])
+                .collect();
+            let mixed = |m: u32| modes.contains(&m) && modes.contains(&GL_FILL);
+            if (st.point_smooth && mixed(GL_POINT)) || (st.line_smooth && mixed(GL_LINE)) {
+                return Some(c.line);
+            }
+        }
+        glt::replay_call(c, &mut ctx);
+    }
+    None
 }
 
 /// The stream's background, deciding coverage: the clear colour in effect at its first
@@ -485,6 +539,36 @@ pub fn stale_against_goldens(results: &[CaseResult], goldens: &Goldens) -> Vec<S
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn softpipe_crash_finds_smoothing_with_a_filled_and_an_unfilled_face() {
+        let quad = "glBegin GL_QUAD_STRIP\nglVertex2f 0 0\nglVertex2f 1 0\nglVertex2f 0 1\nglVertex2f 1 1\nglEnd\n";
+        let at = |prefix: &str| {
+            let text = format!("{prefix}{quad}");
+            softpipe_crash(&glt::parse(&text, "t").unwrap())
+        };
+        assert_eq!(
+            at("glPolygonMode GL_FRONT GL_POINT\nglEnable GL_POINT_SMOOTH\n"),
+            Some(3)
+        );
+        assert_eq!(
+            at("glPolygonMode GL_BACK GL_LINE\nglEnable GL_LINE_SMOOTH\n"),
+            Some(3)
+        );
+        // Both faces unfilled, the filled face culled, or the other smoothing: no crash.
+        assert_eq!(
+            at("glPolygonMode GL_FRONT_AND_BACK GL_POINT\nglEnable GL_POINT_SMOOTH\n"),
+            None
+        );
+        assert_eq!(
+            at("glPolygonMode GL_FRONT GL_POINT\nglEnable GL_POINT_SMOOTH\nglEnable GL_CULL_FACE\n"),
+            None
+        );
+        assert_eq!(
+            at("glPolygonMode GL_FRONT GL_POINT\nglEnable GL_LINE_SMOOTH\n"),
+            None
+        );
+    }
 
     #[test]
     fn bottom_up_buffers_flip() {

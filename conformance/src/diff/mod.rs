@@ -113,7 +113,11 @@ fn keep_failure(dir: &Path, r: &StreamResult, class: Class, o: &Options) -> Resu
     };
     // The shrunk stream must fail the same way (a different failure found on the way
     // is another difference, not this one).
-    let kind = compare::run(&r.generated.text(), class, o.backend, o.driver)?.kind();
+    // A stream Mesa could not render (its driver crashes on it) has nothing to keep.
+    let Ok(first) = compare::run(&r.generated.text(), class, o.backend, o.driver) else {
+        return Ok(());
+    };
+    let kind = first.kind();
     let mut fails = |lines: &[String]| {
         let out = compare::run(&text_of(lines), class, o.backend, o.driver);
         matches!(out, Ok(out) if !out.passed && out.kind() == kind)

@@ -81,6 +81,16 @@ pub enum MesaError {
         /// The backend's reason.
         detail: String,
     },
+    /// The stream was not passed to Mesa: the driver is known to crash the process on
+    /// it (a Mesa bug; the stream line of the draw that would trigger it).
+    DriverCrash {
+        /// The driver that crashes.
+        driver: Driver,
+        /// The stream line of the draw.
+        line: usize,
+        /// What Mesa does there.
+        detail: String,
+    },
     /// A stream's call would have made Mesa read past the end of its client memory
     /// (a vertex array block, the indices or the list names); it was not passed to Mesa.
     ClientMemory {
@@ -171,6 +181,15 @@ impl fmt::Display for MesaError {
             MesaError::MakeCurrent { detail } => {
                 write!(f, "could not make the Mesa context current: {detail}")
             }
+            MesaError::DriverCrash {
+                driver,
+                line,
+                detail,
+            } => write!(
+                f,
+                "line {line}: not drawn on Mesa {}, which crashes there: {detail}",
+                driver.name()
+            ),
             MesaError::ClientMemory { line, detail } => write!(f, "line {line}: {detail}"),
             MesaError::Unflippable {
                 line,
