@@ -84,15 +84,15 @@ pub fn render_mesa(
 }
 
 /// What Mesa 22.3's softpipe does with [`softpipe_crash`]'s draws.
-const SOFTPIPE_SMOOTH_CRASH: &str =
-    "smooth points (lines) with one face drawn as points (lines) and the \
-other filled: the draw module's anti-aliasing stage binds its fragment shader for the filled \
-triangles too, and softpipe's shader then reads past its inputs (segmentation fault)";
+const SOFTPIPE_SMOOTH_CRASH: &str = "smooth points (lines), or the polygon stipple, with one face \
+drawn as points (lines) and the other filled: the draw module's anti-aliasing (stipple) stage binds \
+its fragment shader for the whole batch, and softpipe crashes drawing with it (segmentation fault)";
 
 /// The line of the first draw of `stream` on which softpipe crashes the process: a
 /// polygon primitive with `GL_POINT_SMOOTH` (`GL_LINE_SMOOTH`) on, one face in
-/// `GL_POINT` (`GL_LINE`) mode and the other filled, neither culled (measured: a
-/// four-vertex quad strip so drawn is enough). The state is minigl's, the calls run
+/// `GL_POINT` (`GL_LINE`) mode and the other filled, neither culled, or with
+/// `GL_POLYGON_STIPPLE` on and one face filled, the other not (measured: a four-vertex
+/// quad strip so drawn is enough; with both faces unfilled softpipe draws). The state is minigl's, the calls run
 /// on a small minigl context alongside; display lists are followed as minigl runs them.
 pub fn softpipe_crash(stream: &Stream) -> Option<usize> {
     use minigl::gl::*;
@@ -119,7 +119,11 @@ pub fn softpipe_crash(stream: &Stream) -> Option<usize> {
                 .map(|(i, _)| st.polygon_mode[*i])
                 .collect();
             let mixed = |m: u32| modes.contains(&m) && modes.contains(&GL_FILL);
-            if (st.point_smooth && mixed(GL_POINT)) || (st.line_smooth && mixed(GL_LINE)) {
+            let unfilled_and_filled = mixed(GL_POINT) || mixed(GL_LINE);
+            if (st.point_smooth && mixed(GL_POINT))
+                || (st.line_smooth && mixed(GL_LINE))
+                || (st.stipple.polygon_enabled && unfilled_and_filled)
+            {
                 return Some(c.line);
             }
         }
@@ -566,6 +570,14 @@ mod tests {
         );
         assert_eq!(
             at("glPolygonMode GL_FRONT GL_POINT\nglEnable GL_LINE_SMOOTH\n"),
+            None
+        );
+        assert_eq!(
+            at("glPolygonMode GL_BACK GL_LINE\nglEnable GL_POLYGON_STIPPLE\n"),
+            Some(3)
+        );
+        assert_eq!(
+            at("glPolygonMode GL_FRONT_AND_BACK GL_LINE\nglEnable GL_POLYGON_STIPPLE\n"),
             None
         );
     }
