@@ -6,8 +6,8 @@ use minigl_conformance::diff::{self, generator::SizeChoice};
 use minigl_conformance::run::{default_jobs, mesa_available_or_skip};
 use minigl_mesa::{Backend, Driver};
 
-/// Streams and seed: `minigl diff --count 300 --seed 1` at 64×64.
-const STREAMS: usize = 300;
+/// Streams and seed: `minigl diff --count 400 --seed 1` at 64×64.
+const STREAMS: usize = 400;
 const SEED: u64 = 1;
 
 /// The streams of this run that still differ from llvmpipe: open differences, each
@@ -18,6 +18,8 @@ const SEED: u64 = 1;
 const KNOWN_DIFFERENCES: &[(u64, &str)] = &[
     (160, "a flat quad strip then a smooth polygon with GL_LINE_SMOOTH on (Mesa's draw pipeline with its aaline and flatshade stages): Mesa fills part of the polygon flat"),
     (223, "two-sided lighting, glFrontFace(GL_CW): glMaterial(GL_FRONT_AND_BACK) then glMaterial(GL_FRONT) of the ambient inside glBegin, then glRectf: llvmpipe lights the back face with a wrong green and blue (its per-vertex back material again; no spec answer yet)"),
+    (321, "two-sided lighting under a degenerate glScalef (z = 0), glMaterial(GL_BACK) of the ambient inside glBegin: llvmpipe lights the back faces with another colour (the per-vertex back material, as 223; no spec answer yet)"),
+    (386, "GL_POLYGON_STIPPLE with back faces in GL_POINT mode: Mesa's stipple stage discards the points by the pattern (README: departures minigl diff still reports)"),
 ];
 
 /// The large-window run: `minigl diff --count 200 --seed 10000 --size 512x512`, where
