@@ -193,7 +193,16 @@ struct Entry {
 /// rows of one tile.
 trait Command: Send + Sync {
     fn raster(&self, rows: &mut Rows<'_>, entries: &[Entry]);
+    /// The command's triangle storage, emptied, for the next draws to reuse.
+    fn recycle(&mut self) -> Option<Vec<SetupTriangle>> {
+        None
+    }
 }
+
+/// Triangle buffers kept for reuse after a flush: a frame's draws then write into
+/// memory they already have, instead of growing fresh buffers that the allocator
+/// returns to the system at each flush (page faults on every frame).
+const SPARE_BUFFERS: usize = 16;
 
 /// The triangles of one draw, with the draw's fragment state fixed as types.
 pub struct TriangleDraw<D, B> {
@@ -205,6 +214,10 @@ pub struct TriangleDraw<D, B> {
 }
 
 impl<D: DepthTest, B: Blend + Send + Sync> Command for TriangleDraw<D, B> {
+    fn recycle(&mut self) -> Option<Vec<SetupTriangle>> {
+        Some(std::mem::take(&mut self.tris))
+    }
+
     fn raster(&self, rows: &mut Rows<'_>, entries: &[Entry]) {
         let (y0, y1) = rows.band();
         for e in entries {
@@ -272,6 +285,8 @@ pub struct Binned {
     fb: Framebuffer,
     /// Recorded commands, in the order they were issued.
     cmds: Vec<Arc<dyn Command>>,
+    /// Emptied triangle buffers of flushed commands ([`SPARE_BUFFERS`] at most).
+    spare: Vec<Vec<SetupTriangle>>,
     /// Per tile, the primitives touching it, in issue order.
     bins: Vec<Vec<Entry>>,
     /// Bytes recorded since the last flush (triangles and bin entries).
@@ -309,6 +324,7 @@ impl Binned {
         let mut b = Binned {
             fb: Framebuffer::new(width, height),
             cmds: Vec::new(),
+            spare: Vec::new(),
             bins: Vec::new(),
             bytes: 0,
             work: 0,
@@ -487,7 +503,17 @@ impl Binned {
         super::pool::run(threads, tiles, |(i, mut rows)| {
             raster_tile(cmds, &bins[i], &mut rows);
         });
-        self.cmds.clear();
+        let mut cmds = std::mem::take(&mut self.cmds);
+        for mut c in cmds.drain(..) {
+            // The pool's threads are done with the commands: each is held here alone.
+            if let Some(mut tris) = Arc::get_mut(&mut c).and_then(|c| c.recycle()) {
+                if self.spare.len() < SPARE_BUFFERS {
+                    tris.clear();
+                    self.spare.push(tris);
+                }
+            }
+        }
+        self.cmds = cmds;
         for b in &mut self.bins {
             b.clear();
         }
@@ -502,12 +528,13 @@ impl Binned {
         target: Target<B>,
         lights: Option<LightSetup>,
     ) -> Recorder<'_, D, B> {
+        let tris = self.spare.pop().unwrap_or_default();
         Recorder {
             binned: self,
             draw: TriangleDraw {
                 target,
                 lights,
-                tris: Vec::new(),
+                tris,
                 _depth: std::marker::PhantomData,
             },
         }
@@ -570,6 +597,11 @@ impl<D: DepthTest + 'static, B: Blend + Send + Sync + 'static> Recorder<'_, D, B
 impl<D: DepthTest + 'static, B: Blend + Send + Sync + 'static> Drop for Recorder<'_, D, B> {
     fn drop(&mut self) {
         self.end_command();
+        // A draw that recorded nothing gives its buffer back.
+        let tris = std::mem::take(&mut self.draw.tris);
+        if tris.capacity() > 0 && self.binned.spare.len() < SPARE_BUFFERS {
+            self.binned.spare.push(tris);
+        }
     }
 }
 
