@@ -199,9 +199,10 @@ trait Command: Send + Sync {
     }
 }
 
-/// Triangle buffers kept for reuse after a flush: a frame's draws then write into
-/// memory they already have, instead of growing fresh buffers that the allocator
-/// returns to the system at each flush (page faults on every frame).
+/// Triangle buffers kept for reuse after a flush (and no more bytes than
+/// [`BIN_MEMORY_LIMIT`]): a frame's draws then write into memory they already have,
+/// instead of growing fresh buffers that the allocator returns to the system at each
+/// flush (page faults on every frame).
 const SPARE_BUFFERS: usize = 16;
 
 /// The triangles of one draw, with the draw's fragment state fixed as types.
@@ -504,10 +505,15 @@ impl Binned {
             raster_tile(cmds, &bins[i], &mut rows);
         });
         let mut cmds = std::mem::take(&mut self.cmds);
+        let size = std::mem::size_of::<SetupTriangle>();
+        let mut kept: usize = self.spare.iter().map(|v| v.capacity() * size).sum();
         for mut c in cmds.drain(..) {
             // The pool's threads are done with the commands: each is held here alone.
             if let Some(mut tris) = Arc::get_mut(&mut c).and_then(|c| c.recycle()) {
-                if self.spare.len() < SPARE_BUFFERS {
+                // At most SPARE_BUFFERS buffers, and no more memory than one flush uses.
+                let bytes = tris.capacity() * size;
+                if self.spare.len() < SPARE_BUFFERS && kept + bytes <= BIN_MEMORY_LIMIT {
+                    kept += bytes;
                     tris.clear();
                     self.spare.push(tris);
                 }
@@ -576,6 +582,8 @@ impl<D: DepthTest + 'static, B: Blend + Send + Sync + 'static> Recorder<'_, D, B
         if self.binned.bytes >= BIN_MEMORY_LIMIT {
             self.end_command();
             self.binned.flush();
+            // Go on in a buffer the flush freed.
+            self.draw.tris = self.binned.spare.pop().unwrap_or_default();
         }
     }
 
