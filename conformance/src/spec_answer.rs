@@ -215,12 +215,7 @@ pub fn for_mesa(stream: &Stream) -> Cow<'_, Stream> {
                 }
             }
             "glBegin" if t.zero_shininess_departure() => {
-                let zero = vec![
-                    Arg::Int(GL_FRONT as i64),
-                    Arg::Int(GL_SHININESS as i64),
-                    Arg::Float(0.0),
-                ];
-                if let Some(m) = call_at("glMaterialf", zero, c) {
+                if let Some(m) = zero_front_shininess(c) {
                     out.push(m);
                     changed = true;
                 }
@@ -253,6 +248,17 @@ pub fn for_mesa(stream: &Stream) -> Cow<'_, Stream> {
     }
 }
 
+/// `glMaterialf(GL_FRONT, GL_SHININESS, 0)` at `at`: the zero front shininess again, as
+/// a per-vertex material right after `glBegin` (module documentation).
+fn zero_front_shininess(at: &Call) -> Option<Call> {
+    let args = vec![
+        Arg::Int(i64::from(GL_FRONT)),
+        Arg::Int(i64::from(GL_SHININESS)),
+        Arg::Float(0.0),
+    ];
+    call_at("glMaterialf", args, at)
+}
+
 /// `glRect*(x1, y1, x2, y2)` at `c` as the calls GL 1.5 section 2.9 defines it by, with
 /// the zero front shininess right after `glBegin` (the corners as `GLfloat`, as Mesa
 /// converts them); `None` when the arguments are not four numbers or two pairs.
@@ -271,15 +277,7 @@ fn rect_as_quad(c: &Call) -> Option<Vec<Call>> {
     };
     let f = |x: f32| Arg::Float(f64::from(x));
     let mut out = vec![call_at("glBegin", vec![Arg::Int(i64::from(GL_QUADS))], c)?];
-    out.push(call_at(
-        "glMaterialf",
-        vec![
-            Arg::Int(i64::from(GL_FRONT)),
-            Arg::Int(i64::from(GL_SHININESS)),
-            Arg::Float(0.0),
-        ],
-        c,
-    )?);
+    out.push(zero_front_shininess(c)?);
     for (x, y) in [(v[0], v[1]), (v[2], v[1]), (v[2], v[3]), (v[0], v[3])] {
         out.push(call_at("glVertex2f", vec![f(x), f(y)], c)?);
     }

@@ -3,7 +3,7 @@
 //! where Mesa departs from the spec). Skipped when Mesa cannot be loaded, unless `CI=true`.
 
 use minigl_conformance::diff::{self, generator::SizeChoice};
-use minigl_conformance::run::{default_jobs, mesa_available_or_skip};
+use minigl_conformance::run::mesa_available_or_skip;
 use minigl_mesa::{Backend, Driver};
 
 /// Streams and seed: `minigl diff --count 400 --seed 1` at 64×64.
@@ -35,17 +35,12 @@ fn run_and_check(count: usize, seed: u64, size: (u32, u32), known: &[(u64, &str)
     if !mesa_available_or_skip(Backend::Egl, Driver::Llvmpipe) {
         return;
     }
-    let options = diff::Options {
+    let options = diff::Options::report_only(
         count,
         seed,
-        size: SizeChoice::Fixed(size.0, size.1),
-        driver: Driver::Llvmpipe,
-        backend: Backend::Egl,
-        keep: None,
-        jobs: default_jobs(),
-        shrink: false,
-        max_kept: 0,
-    };
+        SizeChoice::Fixed(size.0, size.1),
+        Driver::Llvmpipe,
+    );
     let tally = diff::run(&options).expect("the run completes");
     assert_eq!(tally.streams, count);
     let known: Vec<u64> = known.iter().map(|k| k.0).collect();

@@ -5,7 +5,7 @@
 //! unless `CI=true`.
 
 use minigl_conformance::diff::{self, generator::SizeChoice};
-use minigl_conformance::run::{default_jobs, mesa_available_or_skip};
+use minigl_conformance::run::mesa_available_or_skip;
 use minigl_mesa::{Backend, Driver};
 
 /// `minigl diff --count 300 --seed 1000 --driver softpipe`: its streams include the
@@ -19,17 +19,8 @@ fn random_streams_run_through_on_softpipe() {
     if !mesa_available_or_skip(Backend::Egl, Driver::Softpipe) {
         return;
     }
-    let options = diff::Options {
-        count: STREAMS,
-        seed: SEED,
-        size: SizeChoice::Fixed(64, 64),
-        driver: Driver::Softpipe,
-        backend: Backend::Egl,
-        keep: None,
-        jobs: default_jobs(),
-        shrink: false,
-        max_kept: 0,
-    };
+    let options =
+        diff::Options::report_only(STREAMS, SEED, SizeChoice::Fixed(64, 64), Driver::Softpipe);
     let tally = diff::run(&options).expect("the run completes");
     assert_eq!(tally.streams, STREAMS);
     // softpipe differs by design (LOOSE class); most streams still agree with it.

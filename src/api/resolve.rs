@@ -35,11 +35,6 @@ impl Context {
         // Normals transform by the inverse transpose of the upper 3×3 (GL 1.5 section
         // 2.10.3), the inverse Mesa computes for the kind of matrix (`matrix::Matrix`).
         let inv = *st.modelview_matrix().inverse();
-        let normal_matrix = [
-            [inv[0], inv[4], inv[8]],
-            [inv[1], inv[5], inv[9]],
-            [inv[2], inv[6], inv[10]],
-        ];
         // Mesa's factor (`update_modelview_scale`): exactly 1 for a matrix known to keep
         // lengths, else one over the length of the inverse's third column (1 when that
         // is below 1e-6).
@@ -61,16 +56,23 @@ impl Context {
                 &st.lighting,
                 st.modelview_matrix().is_length_preserving(),
             );
-        let (normal_matrix, rescale, space) = if object_space {
-            // Object space: the normal as given (Mesa's program reads the attribute, or
-            // multiplies it by a scale that is exactly 1 for such a matrix).
-            let space = LightSpace::Object {
+        // In object space the normal is used as given (Mesa's program reads the
+        // attribute, or multiplies it by a scale that is exactly 1 for such a matrix,
+        // as `rescale` is then).
+        let normal_matrix = (!object_space).then(|| {
+            [
+                [inv[0], inv[4], inv[8]],
+                [inv[1], inv[5], inv[9]],
+                [inv[2], inv[6], inv[10]],
+            ]
+        });
+        let space = if object_space {
+            LightSpace::Object {
                 inverse: st.modelview_matrix().inverse(),
                 modelview: st.modelview(),
-            };
-            (None, 1.0, space)
+            }
         } else {
-            (Some(normal_matrix), rescale, LightSpace::Eye)
+            LightSpace::Eye
         };
         let lighting = lit.then(|| LightSetup::new_in(&st.lighting, &st.lighting.material, space));
         VertexSetup {

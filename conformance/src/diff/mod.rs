@@ -43,6 +43,24 @@ pub struct Options {
     pub max_kept: usize,
 }
 
+impl Options {
+    /// A run of `count` streams from `seed` at `size` against `driver` through EGL that
+    /// only reports: nothing shrunk or kept, a worker per core (the bounded test runs).
+    pub fn report_only(count: usize, seed: u64, size: SizeChoice, driver: Driver) -> Options {
+        Options {
+            count,
+            seed,
+            size,
+            driver,
+            backend: Backend::Egl,
+            keep: None,
+            jobs: crate::run::default_jobs(),
+            shrink: false,
+            max_kept: 0,
+        }
+    }
+}
+
 /// One stream's result (the renders are not kept: a failure is rendered again when it
 /// is shrunk).
 struct StreamResult {
